@@ -1,0 +1,49 @@
+# POLYHEDRON: soft frictionless rigid convex polyhedra for LAMMPS.
+# Builds LAMMPS from an unmodified source tree (-DLAMMPS_SOURCE_DIR=<tree>) with every POLYHEDRON
+# style compiled in, puts the executable at <build>/lmp, and builds the LAMMPS-free geometry kernel,
+# its tests and benchmarks.
+cmake_minimum_required(VERSION 3.19)
+project(polyhedron CXX)
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (the folder holding src/ and cmake/)")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/version.h" OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/cmake/CMakeLists.txt")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS source tree; "
+                      "run tools/setup.sh or pass -DLAMMPS_SOURCE_DIR=/path/to/lammps")
+endif()
+option(POLYHEDRON_TESTS "Build the POLYHEDRON tests" ON)
+option(POLYHEDRON_BENCH "Build the POLYHEDRON benchmarks (needs Google Benchmark)" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(POLYHEDRON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/POLYHEDRON)
+
+# The geometry kernel: plain C++17 + Eigen, no LAMMPS types (files named polyhedron_*).
+file(GLOB KERNEL_SOURCES ${POLYHEDRON_DIR}/polyhedron_*.cpp)
+add_library(polyhedron_kernel STATIC ${KERNEL_SOURCES})
+target_include_directories(polyhedron_kernel PUBLIC ${POLYHEDRON_DIR})
+target_link_libraries(polyhedron_kernel PUBLIC Eigen3::Eigen)
+target_compile_features(polyhedron_kernel PUBLIC cxx_std_17)
+set_target_properties(polyhedron_kernel PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+
+# LAMMPS itself: register our style headers before the tree generates its style lists.
+set(BUILD_MPI ON CACHE BOOL "" FORCE)
+set(BUILD_OMP OFF CACHE BOOL "")
+set(LAMMPS_EXCEPTIONS ON CACHE BOOL "" FORCE)
+include(${LAMMPS_SOURCE_DIR}/cmake/Modules/StyleHeaderUtils.cmake)
+RegisterStyles(${POLYHEDRON_DIR})
+add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
+
+file(GLOB STYLE_SOURCES ${POLYHEDRON_DIR}/*.cpp)
+list(REMOVE_ITEM STYLE_SOURCES ${KERNEL_SOURCES})
+target_sources(lammps PRIVATE ${STYLE_SOURCES})
+target_include_directories(lammps PRIVATE ${POLYHEDRON_DIR})
+target_link_libraries(lammps PUBLIC polyhedron_kernel)
+set_target_properties(lammps PROPERTIES CXX_STANDARD 17)
+set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(POLYHEDRON_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POLYHEDRON_BENCH)
+  add_subdirectory(bench)
+endif()

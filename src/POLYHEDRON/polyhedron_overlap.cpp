@@ -1,0 +1,276 @@
+/* ----------------------------------------------------------------------
+   POLYHEDRON package for LAMMPS: soft frictionless rigid convex polyhedra.
+   Geometry kernel: intersection of two convex polyhedra (see the header).
+------------------------------------------------------------------------- */
+
+#include "polyhedron_overlap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace PolyGeom {
+
+const char *topology_name(Topology t)
+{
+  switch (t) {
+    case Topology::NONE: return "none";
+    case Topology::VERTEX_FACE: return "vertex-face";
+    case Topology::EDGE_EDGE: return "edge-edge";
+    case Topology::EDGE_FACE: return "edge-face";
+    case Topology::FACE_FACE: return "face-face";
+    case Topology::OTHER: return "other";
+  }
+  return "other";
+}
+
+namespace {
+
+  inline double snapped(double s, double tol) { return std::abs(s) <= tol ? 0.0 : s; }
+
+  enum class Feature { FACE, EDGE, VERTEX, COMPLEX };
+
+  // Which feature of a shape a set of its faces surrounds.
+  Feature feature_of(const ConvexShape &shape, const std::vector<int> &faces)
+  {
+    if (faces.size() == 1) return Feature::FACE;
+    std::vector<int> common = shape.faces[faces[0]];
+    std::sort(common.begin(), common.end());
+    for (std::size_t i = 1; i < faces.size(); ++i) {
+      std::vector<int> loop = shape.faces[faces[i]], kept;
+      std::sort(loop.begin(), loop.end());
+      std::set_intersection(common.begin(), common.end(), loop.begin(), loop.end(),
+                            std::back_inserter(kept));
+      common.swap(kept);
+    }
+    if (faces.size() == 2 && common.size() == 2) return Feature::EDGE;
+    if (faces.size() >= 3 && common.size() == 1) return Feature::VERTEX;
+    return Feature::COMPLEX;
+  }
+
+  Topology combine(Feature fa, Feature fb)
+  {
+    if (fa > fb) std::swap(fa, fb);
+    if (fa == Feature::FACE && fb == Feature::FACE) return Topology::FACE_FACE;
+    if (fa == Feature::FACE && fb == Feature::EDGE) return Topology::EDGE_FACE;
+    if (fa == Feature::FACE && fb == Feature::VERTEX) return Topology::VERTEX_FACE;
+    if (fa == Feature::EDGE && fb == Feature::EDGE) return Topology::EDGE_EDGE;
+    return Topology::OTHER;
+  }
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const ConvexShape &b,
+                                const Pose &pb, Overlap &out, unsigned want)
+{
+  out = Overlap();
+  a_ = &a;
+  b_ = &b;
+  const double rsum = a.circumradius + b.circumradius;
+  const Vec3 dx = pb.x - pa.x;
+  if (dx.squaredNorm() >= rsum * rsum) return false;
+
+  const Mat3 ra = pa.q.toRotationMatrix();
+  const Mat3 rab = ra.transpose() * pb.q.toRotationMatrix();    // B body frame -> A body frame
+  const Vec3 t = ra.transpose() * dx;                            // B's centroid in A's frame
+  snap_ = SNAP_TOLERANCE * rsum;
+
+  const std::size_t nvb = b.vertices.size(), nfb = b.faces.size();
+  vb_.resize(nvb);
+  nb_.resize(nfb);
+  db_.resize(nfb);
+  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab * b.vertices[v] + t;
+  for (std::size_t g = 0; g < nfb; ++g) {
+    nb_[g] = rab * b.normals[g];
+    db_[g] = b.offsets[g] + nb_[g].dot(t);
+  }
+  if (separated_by_face_planes()) return false;
+
+  clipped_.clear();
+  clip_faces(a, a.vertices, a.normals, a.offsets, nb_, db_, dist_a_in_b_, true);
+  clip_faces(b, vb_, nb_, db_, a.normals, a.offsets, dist_b_in_a_, false);
+  if (clipped_.empty()) return false;
+
+  // A reference point inside the intersection keeps the pyramid heights small and accurate.
+  double total_area = 0.0;
+  Vec3 ref = Vec3::Zero();
+  for (const auto &c : clipped_) {
+    total_area += c.area;
+    ref += c.area * c.centroid;
+  }
+  ref /= total_area;
+
+  double volume = 0.0;
+  Vec3 moment = Vec3::Zero();
+  for (const auto &c : clipped_) {
+    const double pyramid = c.area * (c.offset - c.normal.dot(ref)) / 3.0;
+    volume += pyramid;
+    moment += pyramid * (0.75 * (c.centroid - ref));
+  }
+  if (!(volume > 0.0)) return false;
+  out.volume = volume;
+
+  Vec3 grad = Vec3::Zero(), rot_a = Vec3::Zero(), rot_b = Vec3::Zero();
+  if (want & (WANT_GRADIENT | WANT_CONTACT | WANT_TORQUE))
+    for (const auto &c : clipped_)
+      if (c.of_a) grad += c.area * c.normal;
+  if (want & WANT_TORQUE) {
+    for (const auto &c : clipped_) {
+      if (c.of_a)
+        rot_a += c.area * c.centroid.cross(c.normal);
+      else
+        rot_b += c.area * (c.centroid - t).cross(c.normal);
+    }
+    out.grad_rotA = ra * rot_a;
+    out.grad_rotB = ra * rot_b;
+  }
+  if (want & WANT_GRADIENT) out.grad_xA = ra * grad;
+  if (want & WANT_CONTACT) {
+    out.centroid = pa.x + ra * (ref + moment / volume);
+    out.area = grad.norm();
+    if (out.area > 0.0) {
+      out.depth = volume / out.area;
+      out.normal = ra * (grad / out.area);
+      out.topology = classify(a, b, grad / out.area, out.area);
+    } else {
+      out.topology = Topology::OTHER;
+    }
+  }
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const ConvexShape &b,
+                                 const Pose &pb)
+{
+  Overlap out;
+  compute(a, pa, b, pb, out, WANT_VOLUME);
+  return out.volume;
+}
+
+/* ----------------------------------------------------------------------
+   signed distances of each shape's vertices to the other's face planes;
+   true when one face plane has the whole other shape on or outside it
+------------------------------------------------------------------------- */
+
+bool OverlapCalculator::separated_by_face_planes()
+{
+  const ConvexShape &a = *a_, &b = *b_;
+  const std::size_t nva = a.vertices.size(), nvb = vb_.size();
+  dist_b_in_a_.resize(a.faces.size() * nvb);
+  dist_a_in_b_.resize(b.faces.size() * nva);
+
+  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+    double *row = &dist_b_in_a_[f * nvb];
+    bool all_outside = true;
+    for (std::size_t v = 0; v < nvb; ++v) {
+      row[v] = snapped(a.normals[f].dot(vb_[v]) - a.offsets[f], snap_);
+      all_outside = all_outside && row[v] >= 0.0;
+    }
+    if (all_outside) return true;
+  }
+  for (std::size_t g = 0; g < b.faces.size(); ++g) {
+    double *row = &dist_a_in_b_[g * nva];
+    bool all_outside = true;
+    for (std::size_t u = 0; u < nva; ++u) {
+      row[u] = snapped(nb_[g].dot(a.vertices[u]) - db_[g], snap_);
+      all_outside = all_outside && row[u] >= 0.0;
+    }
+    if (all_outside) return true;
+  }
+  return false;
+}
+
+/* ----------------------------------------------------------------------
+   clip every face of one shape to the other shape's half-spaces;
+   dist[g * nvert + v]: snapped distance of own vertex v to the other's plane g.
+   A face lying in one of the other's planes is kept for A (of_a) and dropped
+   for B, so that a face shared by both boundaries is counted once.
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices,
+                                   const std::vector<Vec3> &own_normals,
+                                   const std::vector<double> &own_offsets,
+                                   const std::vector<Vec3> &other_normals,
+                                   const std::vector<double> &other_offsets,
+                                   const std::vector<double> &dist, bool of_a)
+{
+  const std::size_t nvert = own_vertices.size(), nplanes = other_normals.size();
+  for (std::size_t f = 0; f < own.faces.size(); ++f) {
+    const auto &loop = own.faces[f];
+    bool dropped = false;
+    bool any_cut = false;
+    for (std::size_t g = 0; g < nplanes && !dropped; ++g) {
+      const double *row = &dist[g * nvert];
+      bool any_out = false, all_nonneg = true;
+      for (int v : loop) {
+        any_out = any_out || row[v] > 0.0;
+        all_nonneg = all_nonneg && row[v] >= 0.0;
+      }
+      dropped = all_nonneg && (any_out || !of_a);
+      any_cut = any_cut || any_out;
+    }
+    if (dropped) continue;
+
+    poly_.clear();
+    for (int v : loop) poly_.push_back(own_vertices[v]);
+    if (any_cut)
+      for (std::size_t g = 0; g < nplanes && poly_.size() >= 3; ++g) {
+        const double *row = &dist[g * nvert];
+        if (std::any_of(loop.begin(), loop.end(), [row](int v) { return row[v] > 0.0; }))
+          clip_polygon(poly_, other_normals[g], other_offsets[g]);
+      }
+    if (poly_.size() < 3) continue;
+
+    const Vec3 &n = own_normals[f];
+    double area2 = 0.0;
+    Vec3 centroid6 = Vec3::Zero();
+    const Vec3 &p0 = poly_[0];
+    for (std::size_t k = 1; k + 1 < poly_.size(); ++k) {
+      const double tri2 = n.dot((poly_[k] - p0).cross(poly_[k + 1] - p0));
+      area2 += tri2;
+      centroid6 += tri2 * (p0 + poly_[k] + poly_[k + 1]);
+    }
+    if (!(area2 > 0.0)) continue;
+    clipped_.push_back({(int) f, of_a, 0.5 * area2, centroid6 / (3.0 * area2), n, own_offsets[f]});
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Sutherland-Hodgman step: keep the part of a convex polygon with n·p <= d
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d)
+{
+  const std::size_t k = poly.size();
+  pdist_.resize(k);
+  for (std::size_t i = 0; i < k; ++i) pdist_[i] = snapped(n.dot(poly[i]) - d, snap_);
+  scratch_.clear();
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t j = (i + 1) % k;
+    const double si = pdist_[i], sj = pdist_[j];
+    if (si <= 0.0) scratch_.push_back(poly[i]);
+    if ((si < 0.0 && sj > 0.0) || (si > 0.0 && sj < 0.0))
+      scratch_.push_back(poly[i] + (si / (si - sj)) * (poly[j] - poly[i]));
+  }
+  poly.swap(scratch_);
+}
+
+/* ----------------------------------------------------------------------
+   contact topology from the faces that carry the normal-projected area
+------------------------------------------------------------------------- */
+
+Topology OverlapCalculator::classify(const ConvexShape &a, const ConvexShape &b, const Vec3 &normal,
+                                     double area) const
+{
+  std::vector<int> faces_a, faces_b;
+  for (const auto &c : clipped_)
+    if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
+      (c.of_a ? faces_a : faces_b).push_back(c.face);
+  if (faces_a.empty() || faces_b.empty()) return Topology::OTHER;
+  return combine(feature_of(a, faces_a), feature_of(b, faces_b));
+}
+
+}    // namespace PolyGeom

@@ -1,0 +1,382 @@
+// Overlap kernel: named hard cases with exact answers, the qhull oracle over random poses,
+// finite-difference gradients, invariances and continuity.
+#include "polyhedron_overlap.h"
+#include "shape_corpus.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace PolyGeom;
+using PolyTest::platonic;
+
+namespace {
+
+const char *NAMES[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
+const double SQ3 = std::sqrt(3.0);
+
+Quat axis_angle(double angle, const Vec3 &axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+
+Pose at(const Vec3 &x, const Quat &q = Quat::Identity()) { return Pose{x, q}; }
+
+// Rotation taking the cube's body diagonal (1,1,1) onto -x, so a cube vertex points along -x.
+Quat corner_towards_minus_x() { return Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), Vec3(-1, 0, 0)); }
+
+Overlap overlap(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb)
+{
+  OverlapCalculator calc;
+  Overlap o;
+  calc.compute(a, pa, b, pb, o);
+  return o;
+}
+
+double volume(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb)
+{
+  OverlapCalculator calc;
+  return calc.volume(a, pa, b, pb);
+}
+
+Pose rotated(const Pose &p, const Vec3 &axis, double angle)
+{
+  return Pose{p.x, (axis_angle(angle, axis) * p.q).normalized()};
+}
+
+// Central differences of V in the translation and rotation of A and B; compared with the
+// analytic gradients relative to the largest gradient component.
+void expect_gradients_match_finite_differences(const ConvexShape &a, const Pose &pa, const ConvexShape &b,
+                                               const Pose &pb, double rel_tol, double step = 1e-6)
+{
+  const Overlap o = overlap(a, pa, b, pb);
+  ASSERT_GT(o.volume, 0.0);
+  const double scale = std::max({o.grad_xA.norm(), o.grad_rotA.norm(), o.grad_rotB.norm()});
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e = Vec3::Unit(k);
+    const double fd_x = (volume(a, at(pa.x + step * e, pa.q), b, pb) - volume(a, at(pa.x - step * e, pa.q), b, pb)) /
+                        (2 * step);
+    const double fd_ra = (volume(a, rotated(pa, e, step), b, pb) - volume(a, rotated(pa, e, -step), b, pb)) / (2 * step);
+    const double fd_rb = (volume(a, pa, b, rotated(pb, e, step)) - volume(a, pa, b, rotated(pb, e, -step))) / (2 * step);
+    const double fd_xb = (volume(a, pa, b, at(pb.x + step * e, pb.q)) - volume(a, pa, b, at(pb.x - step * e, pb.q))) /
+                         (2 * step);
+    EXPECT_NEAR(fd_x, o.grad_xA[k], rel_tol * scale) << "translation of A along " << k;
+    EXPECT_NEAR(fd_xb, -o.grad_xA[k], rel_tol * scale) << "translation of B along " << k;
+    EXPECT_NEAR(fd_ra, o.grad_rotA[k], rel_tol * scale) << "rotation of A about " << k;
+    EXPECT_NEAR(fd_rb, o.grad_rotB[k], rel_tol * scale) << "rotation of B about " << k;
+  }
+}
+
+Pose random_pose_near(std::mt19937_64 &rng, double reach)
+{
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  Vec3 x;
+  do x = Vec3(uni(rng), uni(rng), uni(rng));
+  while (x.norm() > 1.0);
+  return Pose{reach * x, PolyTest::random_rotation(rng)};
+}
+
+}    // namespace
+
+/* ---------------- coplanar faces ---------------- */
+
+TEST(PolyhedronOverlapHardCases, CoplanarFaceContactAtDepthZeroIsExactlyZero)
+{
+  const ConvexShape &cube = platonic("cube");
+  const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(1.0, 0.3, 0.2)));
+  EXPECT_EQ(o.volume, 0.0);
+  EXPECT_EQ(o.grad_xA.norm(), 0.0);
+  EXPECT_EQ(o.topology, Topology::NONE);
+  // the same contact seen through rotated frames, where the planes only meet to round-off
+  const Quat q = axis_angle(0.7, Vec3(1, 2, 3));
+  EXPECT_EQ(volume(cube, at(Vec3::Zero(), q), cube, at(q * Vec3(1.0, 0.3, 0.2), q)), 0.0);
+}
+
+TEST(PolyhedronOverlapHardCases, CoplanarFaceContactAtSmallDepths)
+{
+  const ConvexShape &cube = platonic("cube");
+  for (double depth : {1e-12, 1e-9, 1e-6}) {
+    SCOPED_TRACE(depth);
+    const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(1.0 - depth, 0.3, 0.2)));
+    const double exact = depth * 0.7 * 0.8;
+    // error bound: about SNAP_TOLERANCE * (sum of circumradii) / depth, relative
+    EXPECT_NEAR(o.volume, exact, exact * 2e-13 / depth);
+    EXPECT_NEAR(o.grad_xA.x(), 0.56, 1e-12);
+    EXPECT_EQ(o.topology, Topology::FACE_FACE);
+    EXPECT_NEAR(o.depth, depth, depth * 2e-13 / depth);
+  }
+}
+
+TEST(PolyhedronOverlapHardCases, FaceFaceFullOverlapWithFlushSides)
+{
+  // B's side faces lie in A's side planes: every shared face must be counted once
+  const ConvexShape &cube = platonic("cube");
+  const double h = 0.25;
+  const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(1.0 - h, 0.0, 0.0)));
+  EXPECT_NEAR(o.volume, h, 1e-15);
+  EXPECT_NEAR((o.grad_xA - Vec3(1, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(o.grad_rotA.norm(), 0.0, 1e-15);
+  EXPECT_NEAR((o.centroid - Vec3(0.5 - h / 2, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(o.topology, Topology::FACE_FACE);
+  expect_gradients_match_finite_differences(cube, at(Vec3::Zero()), cube, at(Vec3(1.0 - h, 0.1, -0.2)), 1e-8);
+}
+
+TEST(PolyhedronOverlapHardCases, ParallelEdges)
+{
+  const ConvexShape &cube = platonic("cube");
+  const Quat q = axis_angle(M_PI / 4, Vec3::UnitZ());
+  for (double h : {1e-6, 1e-3, 0.1}) {
+    const Overlap o = overlap(cube, at(Vec3::Zero(), q), cube, at(Vec3(std::sqrt(2.0) - h, 0, 0.3), q));
+    EXPECT_NEAR(o.volume, h * h / 2 * 0.7, h * h * 0.35 * 5e-14 / h);    // relative bound ~ tolerance / depth
+    EXPECT_EQ(o.topology, Topology::EDGE_EDGE);
+  }
+  expect_gradients_match_finite_differences(cube, at(Vec3::Zero(), q), cube, at(Vec3(std::sqrt(2.0) - 0.1, 0, 0.3), q),
+                                            1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, VertexOnFace)
+{
+  const ConvexShape &cube = platonic("cube");
+  const Quat q = corner_towards_minus_x();
+  const double reach = SQ3 / 2;    // centre-to-corner distance
+  EXPECT_EQ(volume(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + reach, 0.1, 0.05), q)), 0.0);
+  for (double h : {1e-4, 1e-2, 0.1}) {
+    const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + reach - h, 0.1, 0.05), q));
+    EXPECT_NEAR(o.volume, SQ3 / 2 * h * h * h, 1e-12 * h * h * h);
+    EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
+    EXPECT_NEAR(o.depth, h / 3, 1e-10 * h);
+  }
+  expect_gradients_match_finite_differences(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + reach - 0.1, 0.1, 0.05), q),
+                                            1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, VertexOnEdge)
+{
+  // B's corner sits exactly on A's edge x = y = 0.5 (A rotated so that edge faces +x).
+  const ConvexShape &cube = platonic("cube");
+  const Quat qa = axis_angle(-M_PI / 4, Vec3::UnitZ());
+  const Quat qb = corner_towards_minus_x();
+  const double edge = std::sqrt(0.5), reach = SQ3 / 2;
+  EXPECT_EQ(volume(cube, at(Vec3::Zero(), qa), cube, at(Vec3(edge + reach, 0, 0.1), qb)), 0.0);
+  const Pose pb = at(Vec3(edge + reach - 0.05, 0.01, 0.1), qb);
+  const Overlap o = overlap(cube, at(Vec3::Zero(), qa), cube, pb);
+  EXPECT_GT(o.volume, 0.0);
+  EXPECT_NEAR(o.volume, PolyTest::oracle_volume(cube, at(Vec3::Zero(), qa), cube, pb), 1e-14);
+  expect_gradients_match_finite_differences(cube, at(Vec3::Zero(), qa), cube, pb, 1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, IdenticalPosesGiveTheParticleVolume)
+{
+  for (const char *name : NAMES) {
+    const ConvexShape &s = platonic(name);
+    const Pose p = at(Vec3(0.3, -0.2, 5.0), axis_angle(1.1, Vec3(0.2, 1, -0.4)));
+    const Overlap o = overlap(s, p, s, p);
+    EXPECT_NEAR(o.volume, s.volume, 1e-14) << name;
+    EXPECT_NEAR(o.grad_xA.norm(), 0.0, 1e-13) << name;
+    EXPECT_NEAR((o.centroid - p.x).norm(), 0.0, 1e-14) << name;
+  }
+}
+
+TEST(PolyhedronOverlapHardCases, OneParticleInsideTheOther)
+{
+  const ConvexShape big = scaled(platonic("icosahedron"), 3.0), &small = platonic("tetrahedron");
+  const Pose pb = at(Vec3(0.1, 0.05, -0.1), axis_angle(0.3, Vec3(1, 1, 0)));
+  const Overlap o = overlap(big, at(Vec3::Zero()), small, pb);
+  EXPECT_NEAR(o.volume, 1.0, 1e-14);
+  EXPECT_NEAR(o.grad_xA.norm(), 0.0, 1e-14);    // A's boundary is outside B
+  EXPECT_NEAR(overlap(small, pb, big, at(Vec3::Zero())).volume, 1.0, 1e-14);
+}
+
+TEST(PolyhedronOverlapHardCases, TinyOverlapsStayPositiveAndAccurate)
+{
+  // vertex-face: V = (sqrt3/2) h^3 for a cube corner along its diagonal
+  const ConvexShape &cube = platonic("cube");
+  const Quat q = corner_towards_minus_x();
+  double worst = 0.0;
+  for (double target = 1e-15; target <= 1.01e-9; target *= 10) {
+    const double h = std::cbrt(2 * target / SQ3);
+    const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + SQ3 / 2 - h, 0.1, 0.05), q));
+    const double exact = SQ3 / 2 * h * h * h;
+    ASSERT_TRUE(std::isfinite(o.volume));
+    ASSERT_GT(o.volume, 0.0) << target;
+    worst = std::max(worst, std::abs(o.volume - exact) / exact);
+    EXPECT_TRUE(o.grad_xA.allFinite());
+    EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
+  }
+  // documented bound (doc/pair_polyhedron_overlap.rst): relative error < 1e-7 from 1e-15 V_p up
+  EXPECT_LT(worst, 1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, DeepOverlap)
+{
+  const ConvexShape &cube = platonic("cube");
+  const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(0.3, 0.2, 0.1)));
+  EXPECT_NEAR(o.volume, 0.7 * 0.8 * 0.9, 1e-15);
+  EXPECT_NEAR((o.grad_xA - Vec3(0.8 * 0.9, 0.7 * 0.9, 0.7 * 0.8)).norm(), 0.0, 1e-14);
+  EXPECT_EQ(o.topology, Topology::OTHER);
+  expect_gradients_match_finite_differences(platonic("dodecahedron"), at(Vec3::Zero()), platonic("icosahedron"),
+                                            at(Vec3(0.2, 0.1, 0.3), axis_angle(0.5, Vec3(1, 0, 1))), 1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, VerticesOfDegreeFourAndFive)
+{
+  // octahedron vertex (degree 4) into a cube face: a square pyramid, V = 2 h^3 / 3
+  const ConvexShape &octa = platonic("octahedron"), &cube = platonic("cube"), &ico = platonic("icosahedron");
+  const double r = octa.circumradius;
+  for (double h : {1e-4, 1e-2}) {
+    const Overlap o = overlap(cube, at(Vec3::Zero()), octa, at(Vec3(0.5 + r - h, 0.1, 0.2)));
+    EXPECT_NEAR(o.volume, 2 * h * h * h / 3, 1e-12 * h * h * h);
+    EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
+  }
+  // icosahedron vertex (degree 5) into a cube face, checked against the oracle
+  const Quat q = Quat::FromTwoVectors(ico.vertices[0].normalized(), Vec3(-1, 0, 0));
+  const Pose pb = at(Vec3(0.5 + ico.circumradius - 0.05, 0.1, 0.0), q);
+  const Overlap o = overlap(cube, at(Vec3::Zero()), ico, pb);
+  EXPECT_NEAR(o.volume, PolyTest::oracle_volume(cube, at(Vec3::Zero()), ico, pb), 1e-14);
+  EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
+  expect_gradients_match_finite_differences(cube, at(Vec3::Zero()), ico, pb, 1e-7);
+}
+
+TEST(PolyhedronOverlapHardCases, RotationsOfOneMicroRadianAndOnePicoRadian)
+{
+  const ConvexShape &cube = platonic("cube");
+  const Pose pb = at(Vec3(0.9, 0.1, 0.2));
+  const Overlap base = overlap(cube, at(Vec3::Zero()), cube, pb);
+  for (double angle : {1e-12, 1e-6}) {
+    const Overlap o = overlap(cube, at(Vec3::Zero()), cube, rotated(pb, Vec3(0.3, 1, 0.2), angle));
+    const double predicted = base.volume + base.grad_rotB.dot(Vec3(0.3, 1, 0.2).normalized()) * angle;
+    EXPECT_NEAR(o.volume, predicted, 1e-14 + angle * angle);
+  }
+}
+
+TEST(PolyhedronOverlapHardCases, PeriodicImageFarFromOriginGivesTheSameAnswer)
+{
+  // the same pair translated by a large box vector (as for a periodic image) keeps its numbers
+  const ConvexShape &a = platonic("tetrahedron"), &b = platonic("octahedron");
+  const Pose pa = at(Vec3(0.1, 0.2, 0.3), axis_angle(0.4, Vec3(1, 2, 0)));
+  const Pose pb = at(Vec3(0.9, 0.4, 0.1), axis_angle(2.0, Vec3(0, 1, 1)));
+  const Vec3 shift(1000.0, -2000.0, 500.0);
+  const Overlap o1 = overlap(a, pa, b, pb), o2 = overlap(a, at(pa.x + shift, pa.q), b, at(pb.x + shift, pb.q));
+  ASSERT_GT(o1.volume, 0.0);
+  EXPECT_NEAR(o2.volume, o1.volume, 1e-12 * o1.volume);
+  EXPECT_NEAR((o2.grad_xA - o1.grad_xA).norm(), 0.0, 1e-12);
+}
+
+/* ---------------- oracle ---------------- */
+
+namespace {
+
+void expect_oracle_agreement(const ConvexShape &a, const ConvexShape &b, std::mt19937_64 &rng, int poses)
+{
+  const double reach = a.circumradius + b.circumradius;
+  OverlapCalculator calc;
+  int overlapping = 0;
+  double worst = 0.0;
+  for (int i = 0; i < poses; ++i) {
+    const Pose pa{Vec3::Zero(), PolyTest::random_rotation(rng)};
+    const Pose pb = random_pose_near(rng, reach);
+    const double v = calc.volume(a, pa, b, pb), oracle = PolyTest::oracle_volume(a, pa, b, pb);
+    ASSERT_GE(v, 0.0);
+    worst = std::max(worst, std::abs(v - oracle));
+    if (std::abs(v - oracle) > 1e-10 * std::min(a.volume, b.volume))
+      ADD_FAILURE() << a.name << "-" << b.name << " pose " << i << ": V=" << v << " oracle=" << oracle;
+    overlapping += v > 0;
+  }
+  EXPECT_GT(overlapping, poses / 10) << "the pose sampler should produce overlaps";
+  ::testing::Test::RecordProperty(a.name + "-" + b.name + "-worst", std::to_string(worst));
+}
+
+}    // namespace
+
+TEST(PolyhedronOverlapOracle, EveryPairOfPlatonicSolids)
+{
+  std::mt19937_64 rng(12345);
+  for (const char *na : NAMES)
+    for (const char *nb : NAMES) {
+      if (std::string(na) > std::string(nb)) continue;
+      expect_oracle_agreement(platonic(na), platonic(nb), rng, 10000);
+    }
+}
+
+TEST(PolyhedronOverlapOracle, RandomConvexHulls)
+{
+  std::mt19937_64 rng(777);
+  for (int i = 0; i < 10; ++i) {
+    const ConvexShape a = PolyTest::random_hull(rng, 6 + 4 * i, "hull-a");
+    const ConvexShape b = PolyTest::random_hull(rng, 30 - 2 * i, "hull-b");
+    expect_oracle_agreement(a, b, rng, 1000);
+  }
+}
+
+/* ---------------- gradients and invariances ---------------- */
+
+TEST(PolyhedronOverlapGradients, FiniteDifferencesForRandomPoses)
+{
+  std::mt19937_64 rng(4242);
+  for (const char *na : NAMES)
+    for (const char *nb : NAMES) {
+      const ConvexShape &a = platonic(na), &b = platonic(nb);
+      int checked = 0;
+      while (checked < 40) {
+        const Pose pa{Vec3::Zero(), PolyTest::random_rotation(rng)};
+        const Pose pb = random_pose_near(rng, a.circumradius + b.circumradius);
+        if (volume(a, pa, b, pb) < 1e-6) continue;
+        SCOPED_TRACE(std::string(na) + "-" + nb + " pose " + std::to_string(checked));
+        expect_gradients_match_finite_differences(a, pa, b, pb, 1e-6);
+        ++checked;
+      }
+    }
+}
+
+TEST(PolyhedronOverlapGradients, CommonRigidMotionAndSwapInvariance)
+{
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 500; ++i) {
+    const ConvexShape &a = platonic(NAMES[i % 5]), &b = platonic(NAMES[(i / 5) % 5]);
+    const Pose pa{Vec3::Zero(), PolyTest::random_rotation(rng)};
+    const Pose pb = random_pose_near(rng, a.circumradius + b.circumradius);
+    const Overlap o = overlap(a, pa, b, pb);
+    if (o.volume == 0.0) continue;
+    const Quat g = PolyTest::random_rotation(rng);
+    const Vec3 shift(3.0, -1.0, 2.5);
+    const Overlap moved = overlap(a, at(g * pa.x + shift, g * pa.q), b, at(g * pb.x + shift, g * pb.q));
+    EXPECT_NEAR(moved.volume, o.volume, 1e-13);
+    EXPECT_NEAR((moved.grad_xA - g * o.grad_xA).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((moved.grad_rotA - g * o.grad_rotA).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((moved.centroid - (g * o.centroid + shift)).norm(), 0.0, 1e-12);
+
+    const Overlap swapped = overlap(b, pb, a, pa);
+    EXPECT_NEAR(swapped.volume, o.volume, 1e-13);
+    EXPECT_NEAR((swapped.grad_xA + o.grad_xA).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((swapped.grad_rotA - o.grad_rotB).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((swapped.grad_rotB - o.grad_rotA).norm(), 0.0, 1e-12);
+    // no net torque: rotating both about the pair's common point leaves V unchanged
+    EXPECT_NEAR((o.grad_rotA + o.grad_rotB + pa.x.cross(o.grad_xA) - pb.x.cross(o.grad_xA)).norm(), 0.0, 1e-12);
+  }
+}
+
+TEST(PolyhedronOverlapContinuity, ScriptedPathsAcrossTopologyChanges)
+{
+  // A tetrahedron sweeps past and rotates against a cube: vertex-face, edge-face, edge-edge and
+  // deeper contacts follow each other. V must change by no more than |dV/ds| ds plus a
+  // second-order term, i.e. no jumps.
+  const ConvexShape &cube = platonic("cube"), &tet = platonic("tetrahedron");
+  const int steps = 4000;
+  const double ds = 1.0 / steps;
+  OverlapCalculator calc;
+  Overlap prev, cur;
+  for (int path = 0; path < 2; ++path) {
+    double worst = 0.0;
+    for (int i = 0; i <= steps; ++i) {
+      const double s = i * ds;
+      const Pose pb = path == 0 ? at(Vec3(1.2 - 0.6 * s, 0.8 * s - 0.4, 0.1), axis_angle(0.3, Vec3(1, 1, 0)))
+                                : at(Vec3(1.0, 0.05, 0.1), axis_angle(2 * M_PI * s, Vec3(0.2, 1, 0.3)));
+      calc.compute(cube, at(Vec3::Zero()), tet, pb, cur);
+      if (i > 0) {
+        const double dv = std::abs(cur.volume - prev.volume);
+        const double slope = std::max({prev.grad_xA.norm(), prev.grad_rotB.norm(), cur.grad_xA.norm(),
+                                       cur.grad_rotB.norm()});
+        worst = std::max(worst, dv / ((slope + 1e-3) * ds * 7.0));
+      }
+      prev = cur;
+    }
+    EXPECT_LT(worst, 1.0) << "path " << path;
+  }
+}
