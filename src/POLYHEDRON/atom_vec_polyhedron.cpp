@@ -16,9 +16,11 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 using namespace LAMMPS_NS;
 
@@ -131,6 +133,13 @@ void AtomVecPolyhedron::load_shapes(const std::string &library, const std::vecto
 void AtomVecPolyhedron::init()
 {
   AtomVec::init();
+  check_shape_count();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecPolyhedron::check_shape_count()
+{
   if (atom->ntypes != nshapes())
     error->all(FLERR, "atom_style polyhedron lists {} shapes, but there are {} atom types", nshapes(),
                atom->ntypes);
@@ -144,8 +153,9 @@ void AtomVecPolyhedron::init()
 void AtomVecPolyhedron::grow(int n)
 {
   AtomVec::grow(n);
-  if (!atom->mass) return;
-  for (int t = 1; t <= atom->ntypes && t <= nshapes(); t++)
+  if (!atom->mass || atom->ntypes == 0) return;
+  check_shape_count();
+  for (int t = 1; t <= atom->ntypes; t++)
     if (!atom->mass_setflag[t]) atom->set_mass(FLERR, t, shape(t).volume);
 }
 
@@ -171,11 +181,19 @@ void AtomVecPolyhedron::data_atom_post(int ilocal)
 void AtomVecPolyhedron::check_quaternion(int i, const char *where)
 {
   double *q = quat[i];
-  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  double largest = 0.0;
+  for (int k = 0; k < 4; k++) largest = std::max(largest, std::abs(q[k]));
+  double norm = 0.0;
+  if (largest > 0.0 && std::isfinite(largest)) {
+    for (int k = 0; k < 4; k++) norm += (q[k] / largest) * (q[k] / largest);
+    norm = largest * std::sqrt(norm);
+  }
   if (!std::isfinite(norm) || norm == 0.0)
     error->one(FLERR, "Invalid quaternion ({} {} {} {}) for atom {} in {}: it must be finite and non-zero", q[0], q[1],
                q[2], q[3], atom->tag[i], where);
-  for (int k = 0; k < 4; k++) q[k] /= norm;
+  // already unit quaternions stay bit for bit, so write_data/read_data round trips are exact
+  if (std::abs(norm - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+    for (int k = 0; k < 4; k++) q[k] /= norm;
 }
 
 /* ----------------------------------------------------------------------

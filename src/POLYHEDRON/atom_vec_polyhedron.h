@@ -47,6 +47,7 @@ class AtomVecPolyhedron : public AtomVec {
 
   void load_shapes(const std::string &library, const std::vector<std::string> &names);
   void check_quaternion(int, const char *);
+  void check_shape_count();
 };
 
 }    // namespace LAMMPS_NS

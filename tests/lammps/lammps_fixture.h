@@ -1,0 +1,62 @@
+// A LAMMPS instance with hidden output for style tests; commands that fail throw with the
+// LAMMPS error message (LAMMPS_EXCEPTIONS).
+#ifndef POLYHEDRON_TEST_LAMMPS_FIXTURE_H
+#define POLYHEDRON_TEST_LAMMPS_FIXTURE_H
+
+#include "atom.h"
+#include "atom_vec_polyhedron.h"
+#include "exceptions.h"
+#include "input.h"
+#include "lammps.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+class LammpsTest : public ::testing::Test {
+ protected:
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+
+  // each test works in a folder of its own: ctest -j runs tests as parallel processes
+  void SetUp() override
+  {
+    const std::string dir = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    mkdir(dir.c_str(), 0755);
+    ASSERT_EQ(chdir(dir.c_str()), 0);
+    start();
+  }
+  void TearDown() override { delete lmp; }
+
+  void start()
+  {
+    delete lmp;
+    const char *args[] = {"polyhedron_test", "-log", "none", "-echo", "none", "-screen", "none", nullptr};
+    lmp = new LAMMPS_NS::LAMMPS(7, (char **) args, MPI_COMM_WORLD);
+  }
+
+  void command(const std::string &line) { lmp->input->one(line); }
+
+  // Runs the command and returns the LAMMPS error message, or "" when it succeeds.
+  std::string error_of(const std::string &line)
+  {
+    try {
+      command(line);
+    } catch (LAMMPS_NS::LAMMPSException &e) {    // also the per-rank LAMMPSAbortException
+      return e.message;
+    }
+    return "";
+  }
+
+  LAMMPS_NS::AtomVecPolyhedron *avec()
+  {
+    return dynamic_cast<LAMMPS_NS::AtomVecPolyhedron *>(lmp->atom->style_match("polyhedron"));
+  }
+};
+
+inline std::string library() { return std::string(POLYHEDRON_POTENTIALS_DIR) + "/platonic.poly"; }
+
+#endif
