@@ -1,1 +1,5 @@
-
+find_package(benchmark REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+add_executable(bench_overlap bench_overlap.cpp ${CMAKE_SOURCE_DIR}/tests/kernel/shape_corpus.cpp)
+target_link_libraries(bench_overlap PRIVATE polyhedron_kernel benchmark::benchmark ${QHULL_R_LIBRARY})
+target_compile_definitions(bench_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")

@@ -40,8 +40,8 @@ fetch_lammps_source() {
   if [ -z "$tree" ]; then
     enable_deb_src
     mkdir -p "$deps"
-    echo "setup: fetching Debian's LAMMPS source package (29 Sep 2021 update 2)"
-    (cd "$deps" && apt-get source -qq --download-only lammps >/dev/null && dpkg-source -x --no-check ./lammps_*.dsc >/dev/null)
+    echo "setup: fetching Debian's LAMMPS source package (29 Sep 2021 update 2)" >&2
+    (cd "$deps" && apt-get source -qq --download-only lammps >/dev/null 2>&1 && dpkg-source -x --no-check ./lammps_*.dsc >/dev/null)
     rm -f "$deps"/lammps_*.tar.* "$deps"/lammps_*.dsc
     tree=$(ls -d "$deps"/lammps-*/ | head -n1)
   fi
