@@ -1,0 +1,119 @@
+// Cost per pair of the overlap kernel in three regimes (separated inside the cutoff, touching
+// overlaps typical of jamming, deep overlaps), and of the qhull oracle in the same run.
+// Run: build/bench/bench_overlap --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "polyhedron_overlap.h"
+#include "../tests/kernel/shape_corpus.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+using namespace PolyGeom;
+
+namespace {
+
+enum Regime { SEPARATED, TOUCHING, DEEP };
+const char *REGIME_NAMES[] = {"separated", "touching", "deep"};
+
+struct PosePair {
+  Pose a, b;
+};
+
+bool in_regime(double v, Regime r)
+{
+  switch (r) {
+    case SEPARATED: return v == 0.0;
+    case TOUCHING: return v >= 1e-6 && v <= 1e-3;
+    case DEEP: return v >= 0.1;
+  }
+  return false;
+}
+
+// 256 random poses of the pair in the regime, B's centre within the bounding-sphere cutoff.
+const std::vector<PosePair> &poses(const std::string &na, const std::string &nb, Regime r)
+{
+  static std::map<std::string, std::vector<PosePair>> cache;
+  auto &list = cache[na + nb + REGIME_NAMES[r]];
+  if (!list.empty()) return list;
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  OverlapCalculator calc;
+  const double reach = a.circumradius + b.circumradius;
+  const double near = r == DEEP ? 0.5 : 1.0, far = r == TOUCHING ? 0.4 : 0.0;
+  while (list.size() < 256) {
+    Vec3 dir(uni(rng), uni(rng), uni(rng));
+    if (dir.norm() > 1.0 || dir.norm() < 1e-3) continue;
+    const double dist = reach * (far + (near - far) * (0.5 * (uni(rng) + 1.0)));
+    PosePair p{{Vec3::Zero(), PolyTest::random_rotation(rng)}, {dist * dir.normalized(), PolyTest::random_rotation(rng)}};
+    if (in_regime(calc.volume(a, p.a, b, p.b), r)) list.push_back(p);
+  }
+  return list;
+}
+
+void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  const auto &list = poses(na, nb, r);
+  OverlapCalculator calc;
+  Overlap out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const PosePair &p = list[i++ & 255];
+    calc.compute(a, p.a, b, p.b, out, WANT_GRADIENT | WANT_TORQUE);
+    benchmark::DoNotOptimize(out);
+  }
+}
+
+void BM_KernelVolumeOnly(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  const auto &list = poses(na, nb, r);
+  OverlapCalculator calc;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const PosePair &p = list[i++ & 255];
+    benchmark::DoNotOptimize(calc.volume(a, p.a, b, p.b));
+  }
+}
+
+void BM_KernelWithContact(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  const auto &list = poses(na, nb, r);
+  OverlapCalculator calc;
+  Overlap out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const PosePair &p = list[i++ & 255];
+    calc.compute(a, p.a, b, p.b, out, WANT_ALL);
+    benchmark::DoNotOptimize(out);
+  }
+}
+
+void BM_QhullOracle(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  const auto &list = poses(na, nb, r);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const PosePair &p = list[i++ & 255];
+    benchmark::DoNotOptimize(PolyTest::oracle_volume(a, p.a, b, p.b));
+  }
+}
+
+const int REGISTERED = [] {
+  for (const char *name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"})
+    for (Regime r : {SEPARATED, TOUCHING, DEEP}) {
+      const std::string tag = std::string(name) + "/" + REGIME_NAMES[r];
+      benchmark::RegisterBenchmark(("kernel/" + tag).c_str(), BM_Kernel, name, name, r);
+      benchmark::RegisterBenchmark(("volume_only/" + tag).c_str(), BM_KernelVolumeOnly, name, name, r);
+      benchmark::RegisterBenchmark(("with_contact/" + tag).c_str(), BM_KernelWithContact, name, name, r);
+      if (r != SEPARATED) benchmark::RegisterBenchmark(("qhull_oracle/" + tag).c_str(), BM_QhullOracle, name, name, r);
+    }
+  return 0;
+}();
+
+}    // namespace
+
+BENCHMARK_MAIN();
