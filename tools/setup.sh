@@ -52,6 +52,8 @@ install_missing_packages
 lammps_src=${LAMMPS_SOURCE_DIR:-$(fetch_lammps_source)}
 [ -f "$lammps_src/src/version.h" ] || { echo "setup: $lammps_src is not a LAMMPS source tree (no src/version.h)" >&2; exit 1; }
 
+# paths relative to the clone let ccache reuse objects across clones (CI builds a fresh one)
+export CCACHE_BASEDIR="$repo"
 cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DLAMMPS_SOURCE_DIR="$lammps_src" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build "$build" -j"$(nproc)"

@@ -72,7 +72,7 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
   if (dx.squaredNorm() >= rsum * rsum) return false;
 
   const Mat3 ra = pa.q.toRotationMatrix();
-  const Mat3 rab = ra.transpose() * pb.q.toRotationMatrix();    // B body frame -> A body frame
+  rab_ = ra.transpose() * pb.q.toRotationMatrix();    // B body frame -> A body frame
   const Vec3 t = ra.transpose() * dx;                            // B's centroid in A's frame
   snap_ = SNAP_TOLERANCE * rsum;
 
@@ -80,16 +80,17 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
   vb_.resize(nvb);
   nb_.resize(nfb);
   db_.resize(nfb);
-  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab * b.vertices[v] + t;
+  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab_ * b.vertices[v] + t;
   for (std::size_t g = 0; g < nfb; ++g) {
-    nb_[g] = rab * b.normals[g];
+    nb_[g] = rab_ * b.normals[g];
     db_[g] = b.offsets[g] + nb_[g].dot(t);
   }
+  select_candidates(t);
   if (separated_by_face_planes()) return false;
 
   clipped_.clear();
-  clip_faces(a, a.vertices, a.normals, a.offsets, nb_, db_, dist_a_in_b_, true);
-  clip_faces(b, vb_, nb_, db_, a.normals, a.offsets, dist_b_in_a_, false);
+  clip_faces(a, a.vertices, faces_a_, a.normals, a.offsets, planes_b_, nb_, db_, dist_a_in_b_, true);
+  clip_faces(b, vb_, faces_b_, nb_, db_, planes_a_, a.normals, a.offsets, dist_b_in_a_, false);
   if (clipped_.empty()) return false;
 
   // A reference point inside the intersection keeps the pyramid heights small and accurate.
@@ -151,8 +152,33 @@ double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const Con
 }
 
 /* ----------------------------------------------------------------------
-   signed distances of each shape's vertices to the other's face planes;
-   true when one face plane has the whole other shape on or outside it
+   bounding-sphere culling: only planes that cut the other particle's
+   bounding sphere can clip it, only faces that reach into the other's
+   bounding sphere can bound the intersection (t: B's centre, A frame)
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::select_candidates(const Vec3 &t)
+{
+  const ConvexShape &a = *a_, &b = *b_;
+  planes_a_.clear();
+  planes_b_.clear();
+  faces_a_.clear();
+  faces_b_.clear();
+  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+    if (a.normals[f].dot(t) - a.offsets[f] > -b.circumradius) planes_a_.push_back((int) f);
+    if ((a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
+      faces_a_.push_back((int) f);
+  }
+  for (std::size_t g = 0; g < b.faces.size(); ++g) {
+    if (db_[g] < a.circumradius) planes_b_.push_back((int) g);
+    const Vec3 centre = rab_ * b.face_centres[g] + t;
+    if (centre.squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2)) faces_b_.push_back((int) g);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   signed distances of each shape's vertices to the other's candidate
+   planes; true when one plane has the whole other shape on or outside it
 ------------------------------------------------------------------------- */
 
 bool OverlapCalculator::separated_by_face_planes()
@@ -162,7 +188,7 @@ bool OverlapCalculator::separated_by_face_planes()
   dist_b_in_a_.resize(a.faces.size() * nvb);
   dist_a_in_b_.resize(b.faces.size() * nva);
 
-  for (std::size_t f = 0; f < a.faces.size(); ++f) {
+  for (int f : planes_a_) {
     double *row = &dist_b_in_a_[f * nvb];
     bool all_outside = true;
     for (std::size_t v = 0; v < nvb; ++v) {
@@ -171,7 +197,7 @@ bool OverlapCalculator::separated_by_face_planes()
     }
     if (all_outside) return true;
   }
-  for (std::size_t g = 0; g < b.faces.size(); ++g) {
+  for (int g : planes_b_) {
     double *row = &dist_a_in_b_[g * nva];
     bool all_outside = true;
     for (std::size_t u = 0; u < nva; ++u) {
@@ -191,19 +217,19 @@ bool OverlapCalculator::separated_by_face_planes()
 ------------------------------------------------------------------------- */
 
 void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices,
-                                   const std::vector<Vec3> &own_normals,
-                                   const std::vector<double> &own_offsets,
+                                   const std::vector<int> &faces, const std::vector<Vec3> &own_normals,
+                                   const std::vector<double> &own_offsets, const std::vector<int> &planes,
                                    const std::vector<Vec3> &other_normals,
                                    const std::vector<double> &other_offsets,
                                    const std::vector<double> &dist, bool of_a)
 {
-  const std::size_t nvert = own_vertices.size(), nplanes = other_normals.size();
-  for (std::size_t f = 0; f < own.faces.size(); ++f) {
+  const std::size_t nvert = own_vertices.size();
+  for (int f : faces) {
     const auto &loop = own.faces[f];
     bool dropped = false;
     bool any_cut = false;
-    for (std::size_t g = 0; g < nplanes && !dropped; ++g) {
-      const double *row = &dist[g * nvert];
+    for (std::size_t p = 0; p < planes.size() && !dropped; ++p) {
+      const double *row = &dist[planes[p] * nvert];
       bool any_out = false, all_nonneg = true;
       for (int v : loop) {
         any_out = any_out || row[v] > 0.0;
@@ -217,7 +243,8 @@ void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec
     poly_.clear();
     for (int v : loop) poly_.push_back(own_vertices[v]);
     if (any_cut)
-      for (std::size_t g = 0; g < nplanes && poly_.size() >= 3; ++g) {
+      for (std::size_t p = 0; p < planes.size() && poly_.size() >= 3; ++p) {
+        const int g = planes[p];
         const double *row = &dist[g * nvert];
         if (std::any_of(loop.begin(), loop.end(), [row](int v) { return row[v] > 0.0; }))
           clip_polygon(poly_, other_normals[g], other_offsets[g]);
@@ -234,7 +261,7 @@ void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec
       centroid6 += tri2 * (p0 + poly_[k] + poly_[k + 1]);
     }
     if (!(area2 > 0.0)) continue;
-    clipped_.push_back({(int) f, of_a, 0.5 * area2, centroid6 / (3.0 * area2), n, own_offsets[f]});
+    clipped_.push_back({f, of_a, 0.5 * area2, centroid6 / (3.0 * area2), n, own_offsets[f]});
   }
 }
 

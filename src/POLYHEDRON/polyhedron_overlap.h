@@ -88,19 +88,23 @@ class OverlapCalculator {
     double offset;     // plane offset, A frame
   };
 
+  void select_candidates(const Vec3 &t);
   bool separated_by_face_planes();
-  void clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices,
+  void clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices, const std::vector<int> &faces,
                   const std::vector<Vec3> &own_normals, const std::vector<double> &own_offsets,
-                  const std::vector<Vec3> &other_normals, const std::vector<double> &other_offsets,
-                  const std::vector<double> &dist, bool of_a);
+                  const std::vector<int> &planes, const std::vector<Vec3> &other_normals,
+                  const std::vector<double> &other_offsets, const std::vector<double> &dist, bool of_a);
   void clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d);
   Topology classify(const ConvexShape &a, const ConvexShape &b, const Vec3 &normal, double area) const;
 
   double snap_ = 0.0;
+  Mat3 rab_;                        // B body frame -> A body frame
+  std::vector<int> planes_a_, planes_b_;    // planes that cut the other's bounding sphere
+  std::vector<int> faces_a_, faces_b_;      // faces that reach into the other's bounding sphere
   std::vector<Vec3> vb_;            // B's vertices, A frame
   std::vector<Vec3> nb_;            // B's normals, A frame
   std::vector<double> db_;          // B's offsets, A frame
-  std::vector<double> dist_b_in_a_, dist_a_in_b_;    // [face * nvert + vert], snapped
+  std::vector<double> dist_b_in_a_, dist_a_in_b_;    // [plane * nvert + vert], snapped, candidate rows only
   std::vector<Vec3> poly_, scratch_;
   std::vector<double> pdist_;
   std::vector<ClippedFace> clipped_;

@@ -317,8 +317,12 @@ ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
         fail(where, "face " + std::to_string(f) + " is not convex at vertex " +
                  std::to_string(loop[(k + 1) % loop.size()]));
     }
+    double radius = 0.0;
+    for (int v : loop) radius = std::max(radius, (vertices[v] - centre).norm());
     shape.normals.push_back(n);
     shape.offsets.push_back(n.dot(centre));
+    shape.face_centres.push_back(centre);
+    shape.face_radii.push_back(radius);
     shape.face_areas.push_back(0.5 * n2.norm());
   }
   for (std::size_t f = 0; f < faces.size(); ++f)

@@ -43,6 +43,8 @@ struct ConvexShape {
   std::vector<Vec3> normals;              // outward unit normal of each face
   std::vector<double> offsets;            // face plane: normals[f].dot(x) == offsets[f]
   std::vector<double> face_areas;
+  std::vector<Vec3> face_centres;         // mean of each face's vertices
+  std::vector<double> face_radii;         // bounding-sphere radius of each face about its centre
   std::vector<Edge> edges;
   double volume = 0.0;
   double area = 0.0;

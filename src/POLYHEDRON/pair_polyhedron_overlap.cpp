@@ -1,0 +1,389 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Overlap-volume contact energy of rigid convex polyhedra
+   (Smith, Alam & Fisher, Phys. Rev. E 2010, Eqs. 11-14):
+     E = Y V^m (V_i + V_j)^(1-m) / m,  F_i = -dE/dV grad_xi V,
+     torque_i = -dE/dV dV/dtheta_i, from the LAMMPS-free geometry kernel.
+------------------------------------------------------------------------- */
+
+#include "pair_polyhedron_overlap.h"
+
+#include "atom.h"
+#include "atom_vec_polyhedron.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "min.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "polyhedron_rotation.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using PolyGeom::Vec3;
+
+/* ---------------------------------------------------------------------- */
+
+PairPolyhedronOverlap::PairPolyhedronOverlap(LAMMPS *lmp) :
+    Pair(lmp), exponent(2.0), rotate(1), rotmax(0.1), modulus(nullptr), avec(nullptr), nmax_min(0),
+    min_rot(nullptr), min_torque(nullptr)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  writedata = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairPolyhedronOverlap::~PairPolyhedronOverlap()
+{
+  memory->destroy(min_rot);
+  memory->destroy(min_torque);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(modulus);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
+{
+  const double *q = avec->quat[i];
+  return PolyGeom::Pose{Vec3(atom->x[i][0], atom->x[i][1], atom->x[i][2]),
+                        PolyGeom::Quat(q[0], q[1], q[2], q[3])};
+}
+
+/* ----------------------------------------------------------------------
+   bounding-sphere diameter D_i: the paper's length that scales rotations
+------------------------------------------------------------------------- */
+
+double PairPolyhedronOverlap::diameter(int i) const
+{
+  return 2.0 * avec->shape(atom->type[i]).circumradius;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const unsigned want = PolyGeom::WANT_GRADIENT | (rotate ? PolyGeom::WANT_TORQUE : 0u);
+  PolyGeom::Overlap ov;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const PolyGeom::ConvexShape &shape_i = avec->shape(itype);
+    const PolyGeom::Pose pose_i = pose(i);
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const Vec3 del = pose_i.x - Vec3(atom->x[j][0], atom->x[j][1], atom->x[j][2]);
+      if (del.squaredNorm() >= cutsq[itype][jtype]) continue;
+      const PolyGeom::ConvexShape &shape_j = avec->shape(jtype);
+      if (!calculator.compute(shape_i, pose_i, shape_j, pose(j), ov, want)) continue;
+
+      const double vsum = shape_i.volume + shape_j.volume;
+      const double reduced = ov.volume / vsum;
+      const double de_dv = modulus[itype][jtype] * std::pow(reduced, exponent - 1.0);
+      const Vec3 fi = -de_dv * ov.grad_xA;
+      f[i][0] += fi.x();
+      f[i][1] += fi.y();
+      f[i][2] += fi.z();
+      const bool tally_j = newton_pair || j < nlocal;
+      if (tally_j) {
+        f[j][0] -= fi.x();
+        f[j][1] -= fi.y();
+        f[j][2] -= fi.z();
+      }
+      if (rotate) {
+        for (int k = 0; k < 3; k++) torque[i][k] -= de_dv * ov.grad_rotA[k];
+        if (tally_j)
+          for (int k = 0; k < 3; k++) torque[j][k] -= de_dv * ov.grad_rotB[k];
+      }
+      const double evdwl = eflag ? modulus[itype][jtype] * vsum * std::pow(reduced, exponent) / exponent : 0.0;
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fi.x(), fi.y(), fi.z(), del.x(), del.y(), del.z());
+    }
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(modulus, n + 1, n + 1, "pair:modulus");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style polyhedron/overlap [m] [rotate yes|no] [rotmax angle]
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  if (narg > 0 && strcmp(arg[0], "rotate") != 0 && strcmp(arg[0], "rotmax") != 0) {
+    exponent = utils::numeric(FLERR, arg[0], false, lmp);
+    if (!(exponent > 0.0)) error->all(FLERR, "Pair style polyhedron/overlap: exponent m must be > 0, not {}", arg[0]);
+    iarg = 1;
+  }
+  while (iarg < narg) {
+    if (iarg + 2 > narg) error->all(FLERR, "Pair style polyhedron/overlap: keyword {} needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "rotate") == 0) {
+      if (strcmp(arg[iarg + 1], "yes") != 0 && strcmp(arg[iarg + 1], "no") != 0)
+        error->all(FLERR, "Pair style polyhedron/overlap: rotate takes yes or no, not {}", arg[iarg + 1]);
+      rotate = strcmp(arg[iarg + 1], "yes") == 0;
+    } else if (strcmp(arg[iarg], "rotmax") == 0) {
+      rotmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(rotmax > 0.0)) error->all(FLERR, "Pair style polyhedron/overlap: rotmax must be > 0");
+    } else {
+      error->all(FLERR, "Pair style polyhedron/overlap: unknown keyword {}", arg[iarg]);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J Y
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::coeff(int narg, char **arg)
+{
+  if (narg != 3) error->all(FLERR, "Pair coeff for polyhedron/overlap: expected I J Y");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double y = utils::numeric(FLERR, arg[2], false, lmp);
+  if (!(y > 0.0)) error->all(FLERR, "Pair coeff for polyhedron/overlap: modulus Y must be > 0, not {}", arg[2]);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      modulus[i][j] = y;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::init_style()
+{
+  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  if (!avec) error->all(FLERR, "Pair style polyhedron/overlap requires atom_style polyhedron");
+  neighbor->request(this, instance_me);
+
+  // orientations become extra per-atom dofs; the request list is rebuilt for every minimize
+  if (rotate && update->whichflag == 2) {
+    double dmax = 0.0;
+    for (int t = 1; t <= atom->ntypes; t++) dmax = MAX(dmax, 2.0 * avec->shape(t).circumradius);
+    update->minimize->request(this, 3, rotmax * dmax);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   cutoff = sum of circumradii: independent of orientation, as neighbor
+   rebuilds only watch centre displacements
+------------------------------------------------------------------------- */
+
+double PairPolyhedronOverlap::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (setflag[i][i] == 0 || setflag[j][j] == 0)
+      error->all(FLERR, "Pair coeff for polyhedron/overlap: types {} {} have no modulus to mix", i, j);
+    modulus[i][j] = std::sqrt(modulus[i][i] * modulus[j][j]);
+  }
+  modulus[j][i] = modulus[i][j];
+  return avec->shape(i).circumradius + avec->shape(j).circumradius;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&modulus[i][j], sizeof(double), 1, fp);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (comm->me == 0) utils::sfread(FLERR, &modulus[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&modulus[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::write_restart_settings(FILE *fp)
+{
+  fwrite(&exponent, sizeof(double), 1, fp);
+  fwrite(&rotate, sizeof(int), 1, fp);
+  fwrite(&rotmax, sizeof(double), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &exponent, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &rotate, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &rotmax, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&exponent, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&rotate, 1, MPI_INT, 0, world);
+  MPI_Bcast(&rotmax, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{} {}\n", i, modulus[i][i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) fmt::print(fp, "{} {} {}\n", i, j, modulus[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   minimizer dofs: u = D_i log(q_i) (rotation vector times bounding-sphere
+   diameter, the paper's S^(-1/2) scaling), generalized force J_l^T tau / D_i
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::grow_min_arrays()
+{
+  if (atom->nmax <= nmax_min) return;
+  nmax_min = atom->nmax;
+  memory->grow(min_rot, 3 * nmax_min, "pair:min_rot");
+  memory->grow(min_torque, 3 * nmax_min, "pair:min_torque");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::min_xf_pointers(int /*ignore*/, double **xextra, double **fextra)
+{
+  grow_min_arrays();
+  *xextra = min_rot;
+  *fextra = min_torque;
+}
+
+/* ----------------------------------------------------------------------
+   called after every force evaluation, also right after atoms migrated and
+   before min_xf_pointers is called again, so the arrays may need to grow
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::min_xf_get(int /*ignore*/)
+{
+  grow_min_arrays();
+  double **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *q = avec->quat[i];
+    const double d = diameter(i);
+    const Vec3 phi = PolyGeom::rotation_log(PolyGeom::Quat(q[0], q[1], q[2], q[3]));
+    const Vec3 gen = PolyGeom::rotation_left_jacobian(phi).transpose() * Vec3(torque[i][0], torque[i][1], torque[i][2]);
+    for (int k = 0; k < 3; k++) {
+      min_rot[3 * i + k] = d * phi[k];
+      min_torque[3 * i + k] = gen[k] / d;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::min_x_set(int /*ignore*/)
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double d = diameter(i);
+    const PolyGeom::Quat q =
+        PolyGeom::rotation_exp(Vec3(min_rot[3 * i], min_rot[3 * i + 1], min_rot[3 * i + 2]) / d);
+    double *qi = avec->quat[i];
+    qi[0] = q.w();
+    qi[1] = q.x();
+    qi[2] = q.y();
+    qi[3] = q.z();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPolyhedronOverlap::memory_usage()
+{
+  return Pair::memory_usage() + 6.0 * nmax_min * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   touching pairs with their contact geometry; a pair with a ghost partner
+   is listed on both ranks when newton_pair is off, so keep it once by tag
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::collect_contacts(std::vector<PolyhedronContact> &contacts)
+{
+  contacts.clear();
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  PolyGeom::Overlap ov;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const PolyGeom::Pose pose_i = pose(i);
+    const PolyGeom::ConvexShape &shape_i = avec->shape(type[i]);
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!force->newton_pair && j >= nlocal && tag[i] > tag[j]) continue;
+      const PolyGeom::ConvexShape &shape_j = avec->shape(type[j]);
+      if (!calculator.compute(shape_i, pose_i, shape_j, pose(j), ov, PolyGeom::WANT_CONTACT)) continue;
+      contacts.push_back({i, j, tag[i], tag[j], ov.volume, ov.depth, ov.area,
+                          {ov.normal.x(), ov.normal.y(), ov.normal.z()}, (int) ov.topology,
+                          ov.volume / MIN(shape_i.volume, shape_j.volume)});
+    }
+  }
+}

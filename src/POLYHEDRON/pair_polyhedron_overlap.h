@@ -1,0 +1,81 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(polyhedron/overlap,PairPolyhedronOverlap);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_POLYHEDRON_OVERLAP_H
+#define LMP_PAIR_POLYHEDRON_OVERLAP_H
+
+#include "pair.h"
+#include "polyhedron_overlap.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// one touching pair, for the contact computes
+struct PolyhedronContact {
+  int i, j;            // local indices (j may be a ghost)
+  tagint tag_i, tag_j;
+  double volume, depth, area;
+  double normal[3];    // unit, from i into j
+  int topology;        // PolyGeom::Topology
+  double volume_fraction;    // V / min(V_i, V_j)
+};
+
+class PairPolyhedronOverlap : public Pair {
+ public:
+  PairPolyhedronOverlap(class LAMMPS *);
+  ~PairPolyhedronOverlap() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+
+  void min_xf_pointers(int, double **, double **) override;
+  void min_xf_get(int) override;
+  void min_x_set(int) override;
+  double memory_usage() override;
+
+  // every touching pair once across all ranks (each rank lists its share)
+  void collect_contacts(std::vector<PolyhedronContact> &);
+  bool rotations_enabled() const { return rotate; }
+
+ protected:
+  double exponent;      // m of E = Y V^m (V_i+V_j)^(1-m) / m
+  int rotate;           // 1: torques and orientation dofs in the minimizer
+  double rotmax;        // largest rotation (rad) of one line-search step
+  double **modulus;     // Y per type pair
+  class AtomVecPolyhedron *avec;
+  PolyGeom::OverlapCalculator calculator;
+
+  int nmax_min;                  // length of the minimizer arrays
+  double *min_rot, *min_torque;  // rotation coordinate u = D phi and its force, 3 per atom
+
+  void allocate();
+  PolyGeom::Pose pose(int) const;
+  double diameter(int i) const;
+  void grow_min_arrays();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
