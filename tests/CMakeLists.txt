@@ -10,10 +10,12 @@ target_compile_definitions(test_polyhedron_kernel PRIVATE POLYHEDRON_POTENTIALS_
 gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
 
 # Style tests: a real LAMMPS library instance per test.
-add_executable(test_polyhedron_styles lammps/test_main.cpp lammps/test_atom_style_polyhedron.cpp)
+add_executable(test_polyhedron_styles lammps/test_main.cpp lammps/test_atom_style_polyhedron.cpp
+  lammps/test_pair_polyhedron_overlap.cpp)
 target_link_libraries(test_polyhedron_styles PRIVATE lammps GTest::gtest GTest::gmock)
 target_include_directories(test_polyhedron_styles PRIVATE ${POLYHEDRON_DIR})
-target_compile_definitions(test_polyhedron_styles PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
+target_compile_definitions(test_polyhedron_styles PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials"
+  POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set(STYLE_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/style_tests)
 file(MAKE_DIRECTORY ${STYLE_TEST_DIR})
 gtest_discover_tests(test_polyhedron_styles WORKING_DIRECTORY ${STYLE_TEST_DIR} DISCOVERY_TIMEOUT 60)

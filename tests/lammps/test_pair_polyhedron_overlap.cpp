@@ -1,0 +1,320 @@
+// pair_style polyhedron/overlap: forces and torques against finite differences of LAMMPS
+// energies, relaxations with known answers, CG monotonicity, newton on/off, restart, virial.
+#include "lammps_fixture.h"
+
+#include "compute.h"
+#include "domain.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "polyhedron_overlap.h"
+#include "polyhedron_rotation.h"
+#include "update.h"
+
+#include <gmock/gmock.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+using ::testing::HasSubstr;
+using LAMMPS_NS::Compute;
+using PolyGeom::Vec3;
+
+namespace {
+
+const char *NAMES[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
+
+struct Snapshot {
+  std::map<int, std::array<double, 6>> ft;    // by tag: force and torque
+  double energy;
+};
+
+}    // namespace
+
+class PairPolyhedronOverlap : public LammpsTest {
+ protected:
+  // N random overlapping particles in a small periodic box, so that many pairs cross the boundary
+  void random_overlapping(const std::string &shape, int n, double phi, const std::string &newton = "on")
+  {
+    command("units lj");
+    command("newton " + newton);
+    command("atom_style polyhedron " + library() + " " + shape);
+    command("atom_modify map array");
+    const double side = std::cbrt(n / phi);
+    command(fmt::format("region box block 0 {0} 0 {0} 0 {0}", side));
+    command("create_box 1 box");
+    command(fmt::format("create_atoms 1 random {} 7771 NULL", n));
+    command("orient_polyhedra all random 3151");
+    command("pair_style polyhedron/overlap 2.0");
+    command("pair_coeff * * 1.0");
+    command("thermo_modify norm no");
+    command("min_modify line forcezero");
+  }
+
+  double energy()
+  {
+    command("run 0 post no");
+    double e = lmp->force->pair->eng_vdwl;
+    double total = 0.0;
+    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return total;
+  }
+
+  Snapshot snapshot()
+  {
+    Snapshot s;
+    s.energy = energy();
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      auto &row = s.ft[lmp->atom->tag[i]];
+      for (int k = 0; k < 3; k++) {
+        row[k] = lmp->atom->f[i][k];
+        row[3 + k] = lmp->atom->torque[i][k];
+      }
+    }
+    return s;
+  }
+
+  double *quat_of(int tag) { return avec()->quat[lmp->atom->map(tag)]; }
+
+  void rotate_atom(int tag, const Vec3 &rotation)
+  {
+    double *q = quat_of(tag);
+    const PolyGeom::Quat r = PolyGeom::rotation_exp(rotation) * PolyGeom::Quat(q[0], q[1], q[2], q[3]);
+    q[0] = r.w();
+    q[1] = r.x();
+    q[2] = r.y();
+    q[3] = r.z();
+  }
+
+  Compute *compute(const std::string &id) { return lmp->modify->compute[lmp->modify->find_compute(id)]; }
+};
+
+TEST_F(PairPolyhedronOverlap, ForcesAndTorquesMatchFiniteDifferencesForEveryPlatonicSolid)
+{
+  for (const char *shape : NAMES) {
+    SCOPED_TRACE(shape);
+    start();
+    random_overlapping(shape, 20, 0.45);
+    const Snapshot s = snapshot();
+    ASSERT_GT(s.energy, 1e-6);
+    const double h = 1e-6;
+    double fscale = 0.0;
+    for (const auto &entry : s.ft)
+      for (double c : entry.second) fscale = std::max(fscale, std::abs(c));
+    for (int tag = 1; tag <= 20; tag += 3) {
+      for (int k = 0; k < 3; k++) {
+        double *x = lmp->atom->x[lmp->atom->map(tag)];
+        const double x0 = x[k];
+        x[k] = x0 + h;
+        const double ep = energy();
+        x = lmp->atom->x[lmp->atom->map(tag)];
+        x[k] = x0 - h;
+        const double em = energy();
+        lmp->atom->x[lmp->atom->map(tag)][k] = x0;
+        EXPECT_NEAR(-(ep - em) / (2 * h), s.ft.at(tag)[k], 1e-6 * fscale) << "force, atom " << tag << " dim " << k;
+
+        double saved[4];
+        std::copy(quat_of(tag), quat_of(tag) + 4, saved);
+        rotate_atom(tag, h * Vec3::Unit(k));
+        const double rp = energy();
+        std::copy(saved, saved + 4, quat_of(tag));
+        rotate_atom(tag, -h * Vec3::Unit(k));
+        const double rm = energy();
+        std::copy(saved, saved + 4, quat_of(tag));
+        EXPECT_NEAR(-(rp - rm) / (2 * h), s.ft.at(tag)[3 + k], 1e-6 * fscale) << "torque, atom " << tag << " axis " << k;
+      }
+    }
+  }
+}
+
+TEST_F(PairPolyhedronOverlap, NewtonOnAndOffAgree)
+{
+  random_overlapping("octahedron", 20, 0.45, "on");
+  const Snapshot on = snapshot();
+  start();
+  random_overlapping("octahedron", 20, 0.45, "off");
+  const Snapshot off = snapshot();
+  EXPECT_NEAR(on.energy, off.energy, 1e-13 * on.energy);
+  for (const auto &entry : on.ft)
+    for (int k = 0; k < 6; k++) EXPECT_NEAR(entry.second[k], off.ft.at(entry.first)[k], 1e-12);
+}
+
+TEST_F(PairPolyhedronOverlap, VirialIsTheStrainDerivativeOfTheEnergy)
+{
+  random_overlapping("cube", 20, 0.45);
+  command("compute virial all pressure NULL virial");
+  command("thermo_style custom step pe c_virial[1]");
+  command("run 0 post no");
+  const double volume = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
+  compute("virial")->compute_vector();
+  const double wxx = compute("virial")->vector[0] * volume;
+  const double eps = 1e-7;
+  command(fmt::format("change_box all x scale {} remap", 1 + eps));
+  const double ep = energy();
+  command(fmt::format("change_box all x scale {} remap", (1 - eps) / (1 + eps)));
+  const double em = energy();
+  EXPECT_NEAR(-(ep - em) / (2 * eps), wxx, 1e-6 * std::abs(wxx));
+}
+
+TEST_F(PairPolyhedronOverlap, TheTwoParticleSceneGivesTheOverlapVolume)
+{
+  const std::string dir = std::string(POLYHEDRON_SOURCE_DIR) + "/examples/two/";
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube tetrahedron");
+  command("boundary p p p");
+  command("read_data " + dir + "two.data");
+  command("pair_style polyhedron/overlap 1.0");
+  command("pair_coeff * * 1.0");
+  const double r = avec()->shape(2).circumradius;
+  EXPECT_NEAR(energy(), std::pow(0.1 / (4 * r / 3), 3), 1e-16);
+}
+
+TEST_F(PairPolyhedronOverlap, TwoOverlappingCubesSeparate)
+{
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command("region box block -4 4 -4 4 -4 4");
+  command("create_box 1 box");
+  command("create_atoms 1 single 0 0 0");
+  command("create_atoms 1 single 0.8 0.3 0.1");
+  command("orient_polyhedra all quat 1 0 0 0");
+  command("set atom 2 x 0.8");
+  command("pair_style polyhedron/overlap");
+  command("pair_coeff * * 1.0");
+  command("min_style cg");
+  command("min_modify line forcezero");
+  EXPECT_GT(energy(), 1e-3);
+  command("minimize 0 0 1000 10000");
+  EXPECT_LT(lmp->force->pair->eng_vdwl, 1e-14);
+}
+
+TEST_F(PairPolyhedronOverlap, ARotatedCubeBetweenAlignedNeighboursRotatesBack)
+{
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command("atom_modify map array");
+  command("region box block -4 4 -4 4 -4 4");
+  command("create_box 1 box");
+  command("create_atoms 1 single -1 0 0");
+  command("create_atoms 1 single 0 0 0");
+  command("create_atoms 1 single 1 0 0");
+  command(fmt::format("set atom 2 x 0"));
+  command("group middle id 2");
+  command(fmt::format("orient_polyhedra middle quat {} 0 0 {}", std::cos(0.05), std::sin(0.05)));
+  command("pair_style polyhedron/overlap");
+  command("pair_coeff * * 1.0");
+  command("fix frozen all setforce 0 0 0");
+  command("min_style cg");
+  command("min_modify line forcezero");
+  EXPECT_GT(energy(), 1e-8);
+  command("minimize 0 0 2000 20000");
+  EXPECT_LT(lmp->force->pair->eng_vdwl, 1e-14);
+  // the remaining rotation is a symmetry of the cube or nothing: the faces align again
+  const double *q = quat_of(2);
+  const double angle = 2 * std::atan2(std::abs(q[3]), std::abs(q[0]));
+  EXPECT_LT(std::min(angle, std::abs(angle - M_PI / 2)), 1e-4);
+}
+
+TEST_F(PairPolyhedronOverlap, FrozenRotationsLeaveOrientationsAndSkipTorques)
+{
+  random_overlapping("tetrahedron", 20, 0.45);
+  command("pair_style polyhedron/overlap 2.0 rotate no");
+  command("pair_coeff * * 1.0");
+  std::vector<double> before(quat_of(7), quat_of(7) + 4);
+  command("minimize 0 0 50 500");
+  EXPECT_EQ(std::vector<double>(quat_of(7), quat_of(7) + 4), before);
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) EXPECT_EQ(lmp->atom->torque[i][k], 0.0);
+}
+
+TEST_F(PairPolyhedronOverlap, EnergyNeverIncreasesAlongCG)
+{
+  random_overlapping("icosahedron", 20, 0.5);
+  command("thermo 1");
+  command("thermo_style custom step pe");
+  command("thermo_modify format float %.17g");
+  command("log cg.log");
+  command("minimize 0 0 200 2000");
+  command("log none");
+  std::ifstream in("cg.log");
+  std::vector<double> e;
+  bool table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("Step", 0) == 0 || line.find(" Step ") != std::string::npos) table = true;
+    else if (line.rfind("Loop time", 0) == 0) table = false;
+    else if (table) {
+      std::istringstream words(line);
+      int step;
+      double pe;
+      if (words >> step >> pe) e.push_back(pe);
+    }
+  }
+  ASSERT_GT(e.size(), 20u);
+  for (std::size_t k = 1; k < e.size(); k++) EXPECT_LE(e[k], e[k - 1] * (1 + 1e-14)) << "iteration " << k;
+  EXPECT_LT(e.back(), 0.5 * e.front());
+}
+
+TEST_F(PairPolyhedronOverlap, RestartMidMinimizationContinuesIdentically)
+{
+  random_overlapping("dodecahedron", 20, 0.5);
+  command("minimize 0 0 20 200");
+  command("write_restart mid.restart");
+  command("minimize 0 0 20 200");
+  const Snapshot uninterrupted = snapshot();
+  start();
+  command("read_restart mid.restart");
+  command("min_modify line forcezero");    // minimizer settings are not part of a restart file
+  command("minimize 0 0 20 200");
+  const Snapshot resumed = snapshot();
+  // atom order (and so summation order) may differ after read_restart: agree to round-off
+  EXPECT_NEAR(resumed.energy, uninterrupted.energy, 1e-10 * uninterrupted.energy);
+}
+
+TEST_F(PairPolyhedronOverlap, ContactComputesAndTorqueInclusiveFnorm)
+{
+  random_overlapping("cube", 20, 0.45);
+  command("compute contacts all polyhedron/contacts");
+  command("compute list all polyhedron/contact/local");
+  command("compute fn all polyhedron/fnorm");
+  command("run 0 post no");
+  Compute *stats = compute("contacts"), *list = compute("list");
+  stats->compute_vector();
+  const double z = stats->vector[0];
+  EXPECT_GT(z, 0.0);
+  EXPECT_NEAR(z, stats->vector[1] + stats->vector[2] + stats->vector[3] + stats->vector[4] + stats->vector[5], 1e-12);
+  double f2 = 0.0;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) f2 += lmp->atom->f[i][k] * lmp->atom->f[i][k];
+  EXPECT_GT(compute("fn")->compute_scalar(), std::sqrt(f2));    // torques add to it
+  list->compute_local();
+  EXPECT_EQ(2.0 * list->size_local_rows / 20.0, z);
+  for (int r = 0; r < list->size_local_rows; r++) {
+    EXPECT_GT(list->array_local[r][2], 0.0);
+    EXPECT_NEAR(list->array_local[r][3] * list->array_local[r][8], list->array_local[r][2], 1e-14);
+  }
+}
+
+TEST_F(PairPolyhedronOverlap, BadArgumentsAreClearErrors)
+{
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command("region box block 0 5 0 5 0 5");
+  command("create_box 1 box");
+  EXPECT_THAT(error_of("pair_style polyhedron/overlap -1"), HasSubstr("exponent m must be > 0"));
+  EXPECT_THAT(error_of("pair_style polyhedron/overlap 2 rotate maybe"), HasSubstr("rotate takes yes or no"));
+  EXPECT_THAT(error_of("pair_style polyhedron/overlap 2 spin yes"), HasSubstr("unknown keyword spin"));
+  command("pair_style polyhedron/overlap");
+  EXPECT_THAT(error_of("pair_coeff * * 0"), HasSubstr("modulus Y must be > 0"));
+  command("pair_coeff * * 1");
+  EXPECT_THAT(error_of("min_style fire"), HasSubstr(""));
+  start();
+  command("units lj");
+  command("region box block 0 5 0 5 0 5");
+  command("create_box 1 box");
+  command("create_atoms 1 single 1 1 1");
+  command("mass * 1");
+  command("pair_style polyhedron/overlap");
+  command("pair_coeff * * 1");
+  EXPECT_THAT(error_of("run 0"), HasSubstr("requires atom_style polyhedron"));
+}
