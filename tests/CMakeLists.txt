@@ -25,3 +25,9 @@ add_test(NAME AtomStylePolyhedron.RankInvariance
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/rank_invariance.sh $<TARGET_FILE:lmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/lammps/in.random_start ${CMAKE_CURRENT_SOURCE_DIR}/lammps/in.rank_invariance ${CMAKE_SOURCE_DIR}/potentials
           ${CMAKE_CURRENT_BINARY_DIR}/rank_invariance 1 2 4)
+
+# Pair style on 1-4 ranks: run 0 forces/torques, 30 CG iterations, a relaxed crystal.
+add_test(NAME PairPolyhedronOverlap.RankInvariance
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/pair_ranks.sh $<TARGET_FILE:lmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/lammps ${CMAKE_SOURCE_DIR}/potentials
+          ${CMAKE_CURRENT_BINARY_DIR}/pair_ranks 1 2 3 4)

@@ -15,6 +15,7 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "polyhedron_overlap.h"
 #include "random_park.h"
 
 #include <cmath>
@@ -24,6 +25,7 @@ using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
    orient_polyhedra group-ID random seed
+   orient_polyhedra group-ID perturb angle seed
    orient_polyhedra group-ID quat w i j k
 ------------------------------------------------------------------------- */
 
@@ -39,10 +41,15 @@ void OrientPolyhedra::command(int narg, char **arg)
 
   double q[4] = {1.0, 0.0, 0.0, 0.0};
   int seed = 0;
+  double max_angle = 0.0;
   if (strcmp(arg[1], "random") == 0) {
     if (narg != 3) error->all(FLERR, "Illegal orient_polyhedra command: expected random seed");
     seed = utils::inumeric(FLERR, arg[2], false, lmp);
-    if (seed <= 0) error->all(FLERR, "orient_polyhedra: random seed must be a positive integer");
+  } else if (strcmp(arg[1], "perturb") == 0) {
+    if (narg != 4) error->all(FLERR, "Illegal orient_polyhedra command: expected perturb angle seed");
+    max_angle = utils::numeric(FLERR, arg[2], false, lmp);
+    if (!(max_angle > 0.0)) error->all(FLERR, "orient_polyhedra: perturb angle must be > 0");
+    seed = utils::inumeric(FLERR, arg[3], false, lmp);
   } else if (strcmp(arg[1], "quat") == 0) {
     if (narg != 6) error->all(FLERR, "Illegal orient_polyhedra command: expected quat w i j k");
     double norm = 0.0;
@@ -56,6 +63,8 @@ void OrientPolyhedra::command(int narg, char **arg)
   } else {
     error->all(FLERR, "Illegal orient_polyhedra command: unknown keyword {}", arg[1]);
   }
+  if (strcmp(arg[1], "quat") != 0 && seed <= 0)
+    error->all(FLERR, "orient_polyhedra: random seed must be a positive integer");
 
   // seeding from each particle's coordinates makes the orientations independent of the
   // number of MPI ranks; four Gaussians normalized give a uniformly random rotation
@@ -65,16 +74,21 @@ void OrientPolyhedra::command(int narg, char **arg)
     if (!(atom->mask[i] & groupbit)) continue;
     double *qi = avec->quat[i];
     if (seed > 0) {
-      double norm;
       random.reset(seed, atom->x[i]);
-      do {
-        norm = 0.0;
-        for (int k = 0; k < 4; k++) {
-          qi[k] = random.gaussian();
-          norm += qi[k] * qi[k];
-        }
-      } while (norm < 1.0e-12);
-      for (int k = 0; k < 4; k++) qi[k] /= std::sqrt(norm);
+      PolyGeom::Quat g;
+      do g = PolyGeom::Quat(random.gaussian(), random.gaussian(), random.gaussian(), random.gaussian());
+      while (g.squaredNorm() < 1.0e-12);
+      g.normalize();
+      if (max_angle > 0.0) {
+        // rotation by a uniform angle in [0, max_angle] about a random axis, applied in space
+        const PolyGeom::Vec3 axis = g.vec().normalized();
+        g = PolyGeom::rotation_exp(max_angle * random.uniform() * axis) * PolyGeom::Quat(qi[0], qi[1], qi[2], qi[3]);
+        g.normalize();
+      }
+      qi[0] = g.w();
+      qi[1] = g.x();
+      qi[2] = g.y();
+      qi[3] = g.z();
     } else {
       for (int k = 0; k < 4; k++) qi[k] = q[k];
     }

@@ -23,13 +23,13 @@
 #ifndef POLYHEDRON_OVERLAP_H
 #define POLYHEDRON_OVERLAP_H
 
+#include "polyhedron_rotation.h"
 #include "polyhedron_shape.h"
 
 #include <Eigen/Geometry>
 
 namespace PolyGeom {
 
-using Quat = Eigen::Quaterniond;
 using Mat3 = Eigen::Matrix3d;
 
 // Signed distances this close to a plane, relative to the sum of circumradii, count as zero.

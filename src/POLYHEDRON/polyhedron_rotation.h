@@ -18,6 +18,8 @@
 
 namespace PolyGeom {
 
+using Quat = Eigen::Quaterniond;
+
 // Rotation vector (angle times unit axis) of a unit quaternion; q and -q give the same.
 inline Eigen::Vector3d rotation_log(const Eigen::Quaterniond &q)
 {

@@ -288,7 +288,7 @@ TEST_F(PairPolyhedronOverlap, ContactComputesAndTorqueInclusiveFnorm)
     for (int k = 0; k < 3; k++) f2 += lmp->atom->f[i][k] * lmp->atom->f[i][k];
   EXPECT_GT(compute("fn")->compute_scalar(), std::sqrt(f2));    // torques add to it
   list->compute_local();
-  EXPECT_EQ(2.0 * list->size_local_rows / 20.0, z);
+  EXPECT_DOUBLE_EQ(2.0 * list->size_local_rows / 20.0, z);
   for (int r = 0; r < list->size_local_rows; r++) {
     EXPECT_GT(list->array_local[r][2], 0.0);
     EXPECT_NEAR(list->array_local[r][3] * list->array_local[r][8], list->array_local[r][2], 1e-14);
