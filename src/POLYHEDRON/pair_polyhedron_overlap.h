@@ -56,7 +56,7 @@ class PairPolyhedronOverlap : public Pair {
 
   // every touching pair once across all ranks (each rank lists its share)
   void collect_contacts(std::vector<PolyhedronContact> &);
-  bool rotations_enabled() const { return rotate; }
+  double energy_exponent() const { return exponent; }
 
  protected:
   double exponent;      // m of E = Y V^m (V_i+V_j)^(1-m) / m

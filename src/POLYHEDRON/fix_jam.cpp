@@ -1,0 +1,151 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+#include "fix_jam.h"
+
+#include "comm.h"
+#include "error.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+using namespace LAMMPS_NS;
+
+static const char *STAGE_NAMES[] = {"consolidate", "expand", "done"};
+static constexpr int RECORD_DOUBLES = 13;
+
+/* ----------------------------------------------------------------------
+   fix ID group jam keyword value ...
+------------------------------------------------------------------------- */
+
+FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), etol(1.0e-12), maxiter(100000), maxeval(1000000), file("jam")
+{
+  restart_global = 1;
+  PolyGeom::JamParameters par;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg) error->all(FLERR, "Fix jam: keyword {} needs a value", arg[iarg]);
+    const char *key = arg[iarg], *value = arg[iarg + 1];
+    auto positive = [&](const char *what) {
+      const double x = utils::numeric(FLERR, value, false, lmp);
+      if (!(x > 0.0)) error->all(FLERR, "Fix jam: {} must be > 0, not {}", what, value);
+      return x;
+    };
+    if (strcmp(key, "target") == 0) par.target = positive("target energy E_t");
+    else if (strcmp(key, "strain") == 0) {
+      par.strain = utils::numeric(FLERR, value, false, lmp);
+      if (!(par.strain < 0.0 && par.strain > -1.0))
+        error->all(FLERR, "Fix jam: consolidation strain must compress, -1 < strain < 0, not {}", value);
+    } else if (strcmp(key, "gamma") == 0) par.gamma = positive("gamma");
+    else if (strcmp(key, "floor") == 0) par.floor = positive("floor energy");
+    else if (strcmp(key, "etol") == 0) etol = positive("etol");
+    else if (strcmp(key, "maxsteps") == 0) par.max_steps = (int) positive("maxsteps");
+    else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
+    else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
+    else if (strcmp(key, "file") == 0) file = value;
+    else error->all(FLERR, "Fix jam: unknown keyword {}", key);
+  }
+  if (par.floor >= par.target) error->all(FLERR, "Fix jam: floor energy must be below the target energy");
+  protocol = PolyGeom::JamProtocol(par);
+}
+
+/* ----------------------------------------------------------------------
+   protocol state, then the history, as one block of doubles
+------------------------------------------------------------------------- */
+
+void FixJam::write_restart(FILE *fp)
+{
+  std::vector<double> list = protocol.state();
+  list.push_back((double) history.size());
+  for (const auto &r : history) {
+    const double row[RECORD_DOUBLES] = {(double) r.stage, (double) r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1],
+                                        r.z[2], r.z[3], r.z[4], r.z[5], r.pressure, r.iterations};
+    list.insert(list.end(), row, row + RECORD_DOUBLES);
+  }
+  if (comm->me == 0) {
+    const int size = (int) (list.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixJam::restart(char *buf)
+{
+  const double *list = (const double *) buf;
+  const std::size_t nstate = protocol.state().size();
+  protocol.restore(std::vector<double>(list, list + nstate));
+  const int nrecords = (int) list[nstate];
+  history.clear();
+  for (int n = 0; n < nrecords; n++) {
+    const double *row = list + nstate + 1 + n * RECORD_DOUBLES;
+    history.push_back({(int) row[0], (int) row[1], row[2], row[3], row[4],
+                       {row[5], row[6], row[7], row[8], row[9], row[10]}, row[11], row[12]});
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+PolyGeom::JammingFit FixJam::fit() const
+{
+  std::vector<double> phi, e, d, z;
+  for (const auto &r : history) {
+    if (r.stage != (int) PolyGeom::JamStage::EXPAND) continue;
+    phi.push_back(r.phi);
+    e.push_back(r.energy);
+    d.push_back(r.depth);
+    z.push_back(r.z[0]);
+  }
+  return PolyGeom::fit_jamming(phi, e, d, z);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixJam::write_history() const
+{
+  if (comm->me != 0) return;
+  std::ofstream out(file + ".csv");
+  if (!out) error->one(FLERR, "Fix jam: cannot write {}.csv", file);
+  out << "stage,step,phi,energy,depth,Z,Z_vertex_face,Z_edge_edge,Z_edge_face,Z_face_face,Z_other,pressure,"
+         "iterations\n";
+  for (const auto &r : history)
+    out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n",
+                       STAGE_NAMES[r.stage], r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1], r.z[2], r.z[3],
+                       r.z[4], r.z[5], r.pressure, (long) r.iterations);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixJam::write_results() const
+{
+  const PolyGeom::JammingFit f = fit();
+  const auto &par = protocol.parameters();
+  if (comm->me != 0) return;
+  utils::logmesg(lmp,
+                 "jam results: phi_J = {:.6f} +- {:.6f} (95%, {} states), beta = {:.3f} +- {:.3f}, "
+                 "Z_J = {:.3f} +- {:.3f}\n",
+                 f.threshold.intercept, f.threshold.intercept_ci95, f.threshold.points, f.energy.slope,
+                 f.energy.slope_ci95, f.contacts.intercept, f.contacts.intercept_ci95);
+  std::ofstream out(file + ".json");
+  if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
+  auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
+    return fmt::format("{{\"value\": {:.17g}, \"ci95\": {:.17g}, \"points\": {}}}", value, ci, l.points);
+  };
+  out << "{\n";
+  out << fmt::format("  \"consolidated\": {},\n", protocol.consolidated() ? "true" : "false");
+  out << fmt::format("  \"phi_J\": {},\n", fitted(f.threshold, f.threshold.intercept, f.threshold.intercept_ci95));
+  out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.energy.slope, f.energy.slope_ci95));
+  out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.contacts.intercept, f.contacts.intercept_ci95));
+  out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
+                     "\"floor\": {}, \"etol\": {}}},\n",
+                     par.target, par.strain, par.gamma, par.exponent, par.floor, etol);
+  out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
+}

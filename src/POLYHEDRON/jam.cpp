@@ -1,0 +1,160 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+#include "jam.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_jam.h"
+#include "force.h"
+#include "input.h"
+#include "min.h"
+#include "modify.h"
+#include "pair_polyhedron_overlap.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using PolyGeom::JamStage;
+
+/* ----------------------------------------------------------------------
+   jam fix-ID [steps N]: run the protocol of fix-ID to its end, or for at
+   most N strain steps (the rest can follow after a restart)
+------------------------------------------------------------------------- */
+
+void Jam::command(int narg, char **arg)
+{
+  if (narg != 1 && narg != 3) error->all(FLERR, "Illegal jam command: expected fix-ID [steps N]");
+  const int ifix = modify->find_fix(arg[0]);
+  if (ifix < 0) error->all(FLERR, "jam: no fix with ID {}", arg[0]);
+  fix = dynamic_cast<FixJam *>(modify->fix[ifix]);
+  if (!fix) error->all(FLERR, "jam: fix {} is not a fix jam", arg[0]);
+  int limit = -1;
+  if (narg == 3) {
+    if (strcmp(arg[1], "steps") != 0) error->all(FLERR, "Illegal jam command: unknown keyword {}", arg[1]);
+    limit = utils::inumeric(FLERR, arg[2], false, lmp);
+    if (limit < 1) error->all(FLERR, "jam: steps must be a positive integer");
+  }
+  auto pair = dynamic_cast<PairPolyhedronOverlap *>(force->pair_match("polyhedron/overlap", 1));
+  if (!pair) error->all(FLERR, "jam requires pair_style polyhedron/overlap");
+  if (!domain->xperiodic || !domain->yperiodic || !domain->zperiodic || domain->triclinic)
+    error->all(FLERR, "jam requires an orthogonal box periodic in x, y and z");
+  if (atom->natoms == 0) error->all(FLERR, "jam: there are no particles");
+  fix->protocol.set_exponent(pair->energy_exponent());
+
+  prefix = std::string("jam_") + fix->id + "_";
+  add_helpers();
+  for (int done = 0; fix->protocol.stage() != JamStage::DONE && done != limit; done++) {
+    apply_strain(fix->protocol.pending_strain());
+    const int iterations = relax(fix->protocol.halt_energy());
+    JamRecord record = measure(iterations);
+    const JamStage before = fix->protocol.stage();
+    fix->protocol.observe(record.energy, record.z[0] > 0.0);
+    const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;
+    record.stage = (int) (expansion_branch ? JamStage::EXPAND : JamStage::CONSOLIDATE);
+    record.step = fix->protocol.steps();
+    fix->history.push_back(record);
+    fix->write_history();
+    if (comm->me == 0)
+      utils::logmesg(lmp, "jam step {} {}: phi {:.8f} E {:.6e} Z {:.4f} depth {:.6e} iterations {} next strain {:.6e}\n",
+                     record.step, expansion_branch ? "expand" : "consolidate", record.phi, record.energy,
+                     record.z[0], record.depth, iterations, fix->protocol.pending_strain());
+  }
+  remove_helpers();
+  if (fix->protocol.stage() == JamStage::DONE) {
+    if (!fix->protocol.consolidated() && comm->me == 0)
+      error->warning(FLERR, "jam: consolidation did not reach the target energy within maxsteps");
+    fix->write_results();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   computes for energy, pressure, contacts and phi; the mean energy variable
+   lets fix halt end consolidation relaxations early
+------------------------------------------------------------------------- */
+
+void Jam::add_helpers()
+{
+  input->one(fmt::format("compute {}pe all pe", prefix));
+  input->one(fmt::format("compute {}press all pressure NULL virial", prefix));
+  input->one(fmt::format("compute {}contacts all polyhedron/contacts", prefix));
+  input->one(fmt::format("compute {}phi all polyhedron/phi", prefix));
+  input->one(fmt::format("variable {}emean equal c_{}pe/atoms", prefix, prefix));
+  // the quadratic and backtrack line searches stall on soft overlap energies
+  input->one("min_modify line forcezero");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void Jam::remove_helpers()
+{
+  for (const char *name : {"pe", "press", "contacts", "phi"}) input->one(fmt::format("uncompute {}{}", prefix, name));
+  input->one(fmt::format("variable {}emean delete", prefix));
+}
+
+/* ----------------------------------------------------------------------
+   affine isotropic strain dV/V about the box centre; orientations are kept
+------------------------------------------------------------------------- */
+
+void Jam::apply_strain(double volumetric)
+{
+  if (volumetric == 0.0) return;
+  const double s = std::cbrt(1.0 + volumetric);
+  input->one(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap", s));
+}
+
+/* ----------------------------------------------------------------------
+   CG to equilibrium (relative energy change below etol) or, during
+   consolidation, until the mean energy falls below halt_energy
+------------------------------------------------------------------------- */
+
+int Jam::relax(double halt_energy)
+{
+  const bigint start = update->ntimestep;
+  if (halt_energy > 0.0)
+    input->one(fmt::format("fix {}halt all halt 1 v_{}emean < {:.17g} error continue message no", prefix, prefix,
+                           halt_energy));
+  input->one(fmt::format("minimize {:.17g} 0 {} {}", fix->etol, fix->maxiter, fix->maxeval));
+  if (halt_energy > 0.0) input->one(fmt::format("unfix {}halt", prefix));
+  return (int) (update->ntimestep - start);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double Jam::scalar_of(const std::string &id)
+{
+  return modify->compute[modify->find_compute(prefix + id)]->compute_scalar();
+}
+
+/* ----------------------------------------------------------------------
+   one force evaluation with energy and virial tallied, then the state
+------------------------------------------------------------------------- */
+
+JamRecord Jam::measure(int iterations)
+{
+  for (const char *name : {"pe", "press"})
+    modify->compute[modify->find_compute(prefix + name)]->addstep(update->ntimestep);
+  input->one("run 0 post no");
+
+  JamRecord r{};
+  r.energy = scalar_of("pe") / atom->natoms;
+  r.pressure = scalar_of("press");
+  r.phi = scalar_of("phi");
+  Compute *contacts = modify->compute[modify->find_compute(prefix + "contacts")];
+  contacts->compute_vector();
+  for (int k = 0; k < 6; k++) r.z[k] = contacts->vector[k];
+  r.depth = contacts->vector[7];
+  r.iterations = iterations;
+  return r;
+}

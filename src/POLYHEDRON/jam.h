@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+#ifdef COMMAND_CLASS
+// clang-format off
+CommandStyle(jam,Jam);
+// clang-format on
+#else
+
+#ifndef LMP_JAM_H
+#define LMP_JAM_H
+
+#include "command.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// Drives fix jam: LAMMPS runs minimizations only from the input, so a command loops
+// "strain, minimize, measure" and the fix keeps the state (and restarts it).
+class Jam : public Command {
+ public:
+  Jam(class LAMMPS *lmp) : Command(lmp) {}
+  void command(int, char **) override;
+
+ private:
+  class FixJam *fix = nullptr;
+  std::string prefix;    // of the helper computes, variable and fix
+
+  void add_helpers();
+  void remove_helpers();
+  void apply_strain(double volumetric);
+  int relax(double halt_energy);
+  struct JamRecord measure(int iterations);
+  double scalar_of(const std::string &id);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,61 @@
+/* ----------------------------------------------------------------------
+   POLYHEDRON package for LAMMPS: soft frictionless rigid convex polyhedra.
+   Protocol kernel: the jamming protocol's state machine (see the header).
+------------------------------------------------------------------------- */
+
+#include "polyhedron_protocol.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace PolyGeom {
+
+double JamProtocol::expansion_strain(double energy) const
+{
+  return par_.gamma * std::pow(energy, 1.0 / (3.0 * par_.exponent));
+}
+
+void JamProtocol::observe(double energy, bool has_contacts)
+{
+  ++steps_;
+  ++stage_steps_;
+  if (stage_ == JamStage::CONSOLIDATE) {
+    if (energy < 0.25 * par_.target) {
+      pending_ = eps_;
+    } else if (energy <= par_.target) {
+      consolidated_ = true;
+      stage_ = JamStage::EXPAND;
+      stage_steps_ = 0;
+      pending_ = expansion_strain(energy);
+    } else {
+      pending_ = -0.75 * eps_;
+      eps_ *= 0.25;
+    }
+    if (stage_ == JamStage::CONSOLIDATE && stage_steps_ >= par_.max_steps) stage_ = JamStage::DONE;
+  } else if (stage_ == JamStage::EXPAND) {
+    if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps) {
+      stage_ = JamStage::DONE;
+      pending_ = 0.0;
+    } else {
+      pending_ = expansion_strain(energy);
+    }
+  }
+}
+
+std::vector<double> JamProtocol::state() const
+{
+  return {(double) stage_, eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0};
+}
+
+void JamProtocol::restore(const std::vector<double> &s)
+{
+  if (s.size() != 6) throw std::invalid_argument("JamProtocol::restore: wrong state size");
+  stage_ = (JamStage) (int) s[0];
+  eps_ = s[1];
+  pending_ = s[2];
+  steps_ = (int) s[3];
+  stage_steps_ = (int) s[4];
+  consolidated_ = s[5] != 0.0;
+}
+
+}    // namespace PolyGeom

@@ -1,0 +1,65 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   POLYHEDRON package for LAMMPS: soft frictionless rigid convex polyhedra.
+   Protocol kernel (plain C++17, no LAMMPS types).
+
+   The strain-step / target-energy jamming protocol of Smith, Alam & Fisher
+   (2010, Sec. II) as a state machine: after each relaxation it is told the
+   mean energy per particle and decides the next volumetric strain.
+   Consolidation: compress by eps while E < E_t/4; at equilibrium accept
+   E_t/4 <= E <= E_t, or expand by -3/4 eps and continue with eps/4.
+   Expansion: strain gamma E^(1/(3m)) per step until E < floor, no contacts
+   are left, or the step limit.
+------------------------------------------------------------------------- */
+
+#ifndef POLYHEDRON_PROTOCOL_H
+#define POLYHEDRON_PROTOCOL_H
+
+#include <vector>
+
+namespace PolyGeom {
+
+struct JamParameters {
+  double target = 3.2e-5;      // E_t, mean energy per particle
+  double strain = -0.036;      // eps_V of consolidation (< 0: compression)
+  double gamma = 0.05;         // expansion strain gamma E^(1/(3m))
+  double exponent = 2.0;       // m of the pair style
+  double floor = 1.0e-14;      // expansion ends below this mean energy
+  int max_steps = 2000;        // strain steps per stage
+};
+
+enum class JamStage { CONSOLIDATE = 0, EXPAND = 1, DONE = 2 };
+
+class JamProtocol {
+ public:
+  explicit JamProtocol(const JamParameters &p = JamParameters()) : par_(p), eps_(p.strain) {}
+
+  JamStage stage() const { return stage_; }
+  // volumetric strain dV/V to apply before the next relaxation (0 before the first)
+  double pending_strain() const { return pending_; }
+  // consolidation relaxations may stop as soon as E falls below this (criterion 1)
+  double halt_energy() const { return stage_ == JamStage::CONSOLIDATE ? 0.25 * par_.target : 0.0; }
+  int steps() const { return steps_; }
+  bool consolidated() const { return consolidated_; }
+  const JamParameters &parameters() const { return par_; }
+  void set_exponent(double m) { par_.exponent = m; }    // the pair style's m
+
+  // The relaxation after the pending strain ended at mean energy `energy`.
+  void observe(double energy, bool has_contacts);
+
+  std::vector<double> state() const;
+  void restore(const std::vector<double> &state);
+
+ private:
+  JamParameters par_;
+  JamStage stage_ = JamStage::CONSOLIDATE;
+  double eps_;
+  double pending_ = 0.0;
+  int steps_ = 0, stage_steps_ = 0;
+  bool consolidated_ = false;
+
+  double expansion_strain(double energy) const;
+};
+
+}    // namespace PolyGeom
+
+#endif

@@ -1,0 +1,70 @@
+// The protocol's state machine on a model packing E(phi) = c (phi - phi_J)^6 that relaxes
+// instantly: consolidation must land in [E_t/4, E_t], expansion must lower E to the floor.
+#include "polyhedron_protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace PolyGeom;
+
+namespace {
+
+double model_energy(double phi) { return phi > 0.62 ? 50.0 * std::pow(phi - 0.62, 6.0) : 0.0; }
+
+}    // namespace
+
+TEST(PolyhedronProtocol, ConsolidatesIntoTheTargetBandThenExpandsTowardsJamming)
+{
+  JamParameters par;
+  par.gamma = 0.1;
+  JamProtocol protocol(par);
+  double phi = 0.05;
+  EXPECT_EQ(protocol.pending_strain(), 0.0);    // the start is relaxed first
+  double last_expansion_energy = 1e300;
+  int expansions = 0;
+  while (protocol.stage() != JamStage::DONE) {
+    phi /= 1.0 + protocol.pending_strain();    // phi ~ 1/V
+    const JamStage before = protocol.stage();
+    const double e = model_energy(phi);
+    protocol.observe(e, e > 0.0);
+    if (before == JamStage::CONSOLIDATE && protocol.stage() == JamStage::EXPAND) {
+      EXPECT_GE(e, 0.25 * par.target);
+      EXPECT_LE(e, par.target);
+    }
+    if (before == JamStage::EXPAND) {
+      EXPECT_LT(e, last_expansion_energy);
+      last_expansion_energy = e;
+      ++expansions;
+    }
+    ASSERT_LT(protocol.steps(), 5000);
+  }
+  EXPECT_TRUE(protocol.consolidated());
+  EXPECT_GT(expansions, 5);
+  EXPECT_GT(phi, 0.62);
+  EXPECT_LT(model_energy(phi), par.floor);
+}
+
+TEST(PolyhedronProtocol, OvershootExpandsAndRefinesTheStrain)
+{
+  JamParameters par;
+  JamProtocol protocol(par);
+  protocol.observe(0.0, false);    // dilute: compress by eps
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), par.strain);
+  protocol.observe(10 * par.target, true);    // too dense: back off 3/4 and refine
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), -0.75 * par.strain);
+  protocol.observe(0.1 * par.target, true);
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), 0.25 * par.strain);
+  EXPECT_EQ(protocol.stage(), JamStage::CONSOLIDATE);
+}
+
+TEST(PolyhedronProtocol, StateRoundTripResumesIdentically)
+{
+  JamProtocol a, b;
+  for (double e : {0.0, 0.0, 1e-3, 1e-6, 2e-5}) a.observe(e, e > 0);
+  b.restore(a.state());
+  EXPECT_EQ(b.state(), a.state());
+  a.observe(1e-5, true);
+  b.observe(1e-5, true);
+  EXPECT_EQ(b.state(), a.state());
+}
