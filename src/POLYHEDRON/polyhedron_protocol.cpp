@@ -21,12 +21,16 @@ void JamProtocol::observe(double energy, bool has_contacts)
   ++stage_steps_;
   if (stage_ == JamStage::CONSOLIDATE) {
     if (energy < 0.25 * par_.target) {
+      seen_low_ = true;
       pending_ = eps_;
     } else if (energy <= par_.target) {
       consolidated_ = true;
       stage_ = JamStage::EXPAND;
       stage_steps_ = 0;
       pending_ = expansion_strain(energy);
+    } else if (!seen_low_) {
+      // a start above the target: back off whole steps until the energy is low
+      pending_ = -eps_;
     } else {
       pending_ = -0.75 * eps_;
       eps_ *= 0.25;
@@ -44,18 +48,20 @@ void JamProtocol::observe(double energy, bool has_contacts)
 
 std::vector<double> JamProtocol::state() const
 {
-  return {(double) stage_, eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0};
+  return {(double) stage_, eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0,
+          seen_low_ ? 1.0 : 0.0};
 }
 
 void JamProtocol::restore(const std::vector<double> &s)
 {
-  if (s.size() != 6) throw std::invalid_argument("JamProtocol::restore: wrong state size");
+  if (s.size() != 7) throw std::invalid_argument("JamProtocol::restore: wrong state size");
   stage_ = (JamStage) (int) s[0];
   eps_ = s[1];
   pending_ = s[2];
   steps_ = (int) s[3];
   stage_steps_ = (int) s[4];
   consolidated_ = s[5] != 0.0;
+  seen_low_ = s[6] != 0.0;
 }
 
 }    // namespace PolyGeom

@@ -6,7 +6,8 @@
    (2010, Sec. II) as a state machine: after each relaxation it is told the
    mean energy per particle and decides the next volumetric strain.
    Consolidation: compress by eps while E < E_t/4; at equilibrium accept
-   E_t/4 <= E <= E_t, or expand by -3/4 eps and continue with eps/4.
+   E_t/4 <= E <= E_t, or expand by -3/4 eps and continue with eps/4 (a start
+   above E_t, which the paper's rule cannot undo, first expands by whole -eps).
    Expansion: strain gamma E^(1/(3m)) per step until E < floor, no contacts
    are left, or the step limit.
 ------------------------------------------------------------------------- */
@@ -56,6 +57,7 @@ class JamProtocol {
   double pending_ = 0.0;
   int steps_ = 0, stage_steps_ = 0;
   bool consolidated_ = false;
+  bool seen_low_ = false;    // a consolidation state below E_t/4 was seen
 
   double expansion_strain(double energy) const;
 };

@@ -68,3 +68,16 @@ TEST(PolyhedronProtocol, StateRoundTripResumesIdentically)
   b.observe(1e-5, true);
   EXPECT_EQ(b.state(), a.state());
 }
+
+TEST(PolyhedronProtocol, AStartAboveTheTargetBacksOffWholeSteps)
+{
+  JamParameters par;
+  JamProtocol protocol(par);
+  protocol.observe(100 * par.target, true);
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), -par.strain);
+  protocol.observe(10 * par.target, true);
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), -par.strain);
+  protocol.observe(0.1 * par.target, true);    // now below: the paper's refinement applies
+  protocol.observe(10 * par.target, true);
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), -0.75 * par.strain);
+}

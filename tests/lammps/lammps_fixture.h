@@ -20,16 +20,24 @@
 class LammpsTest : public ::testing::Test {
  protected:
   LAMMPS_NS::LAMMPS *lmp = nullptr;
+  std::string home;    // working directory before the test
 
   // each test works in a folder of its own: ctest -j runs tests as parallel processes
   void SetUp() override
   {
+    char cwd[4096];
+    ASSERT_NE(getcwd(cwd, sizeof(cwd)), nullptr);
+    home = cwd;
     const std::string dir = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     mkdir(dir.c_str(), 0755);
     ASSERT_EQ(chdir(dir.c_str()), 0);
     start();
   }
-  void TearDown() override { delete lmp; }
+  void TearDown() override
+  {
+    delete lmp;
+    EXPECT_EQ(chdir(home.c_str()), 0);
+  }
 
   void start()
   {

@@ -1,0 +1,113 @@
+// fix jam / jam: the protocol on small systems, the exact threshold of an aligned cube crystal,
+// resuming from a restart file, and parameter errors.
+#include "lammps_fixture.h"
+
+#include "fix_jam.h"
+#include "modify.h"
+
+#include <gmock/gmock.h>
+
+#include <cmath>
+#include <fstream>
+
+using ::testing::HasSubstr;
+using LAMMPS_NS::FixJam;
+using PolyGeom::JamStage;
+
+class FixJamTest : public LammpsTest {
+ protected:
+  void random_cubes(int n)
+  {
+    command("units lj");
+    command("atom_style polyhedron " + library() + " cube");
+    command(fmt::format("variable L equal ({}/0.05)^(1/3)", n));
+    command("region box block 0 ${L} 0 ${L} 0 ${L}");
+    command("create_box 1 box");
+    command(fmt::format("create_atoms 1 random {} 12345 NULL", n));
+    command("orient_polyhedra all random 54321");
+    command("pair_style polyhedron/overlap 2.0");
+    command("pair_coeff * * 1.0");
+  }
+
+  FixJam *jam_fix() { return dynamic_cast<FixJam *>(lmp->modify->fix[lmp->modify->find_fix("protocol")]); }
+};
+
+TEST_F(FixJamTest, EightCubesConsolidateIntoTheTargetBandAndExpandWithFallingEnergy)
+{
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file jam8");
+  command("jam protocol");
+  const auto &history = jam_fix()->history;
+  ASSERT_TRUE(jam_fix()->protocol.consolidated());
+  std::size_t first = 0;
+  while (history[first].stage != (int) JamStage::EXPAND) ++first;
+  EXPECT_GE(history[first].energy, 0.25 * 3.2e-5);
+  EXPECT_LE(history[first].energy, 3.2e-5);
+  ASSERT_GT(history.size() - first, 4u);
+  for (std::size_t k = first + 1; k < history.size(); k++) {
+    EXPECT_LT(history[k].energy, history[k - 1].energy) << "expansion state " << k;
+    EXPECT_LT(history[k].phi, history[k - 1].phi);
+  }
+  const auto fit = jam_fix()->fit();
+  EXPECT_GT(fit.threshold.intercept, 0.5);
+  EXPECT_LT(fit.threshold.intercept, history[first].phi);
+  std::ifstream json("jam8.json"), csv("jam8.csv");
+  EXPECT_TRUE(json.good());
+  EXPECT_TRUE(csv.good());
+}
+
+TEST_F(FixJamTest, AlignedCubeCrystalJamsAtPhiOne)
+{
+  // 2x2x2 aligned cubes at spacing 1.01, compressed: the overlap depth d is the same for
+  // every contact and phi = 1/(1-d)^3, so the extrapolation to d = 0 gives phi_J = 1
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command(fmt::format("lattice sc {}", 1.0 / std::pow(1.01, 3)));
+  command("region box block 0 2 0 2 0 2");
+  command("create_box 1 box");
+  command("create_atoms 1 box");
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 0.02 floor 1e-12 file crystal");
+  command("jam protocol");
+  const auto fit = jam_fix()->fit();
+  ASSERT_TRUE(fit.threshold.valid());
+  EXPECT_NEAR(fit.threshold.intercept, 1.0, std::max(fit.threshold.intercept_ci95, 1e-12))
+      << "phi_J = " << fit.threshold.intercept << " +- " << fit.threshold.intercept_ci95;
+  EXPECT_LT(fit.threshold.intercept_ci95, 1e-2);
+  EXPECT_NEAR(fit.energy.slope, 2.0, 0.1);    // face-face contacts: E ~ (phi - phi_J)^2
+}
+
+TEST_F(FixJamTest, ResumingFromARestartEndsWhereAnUninterruptedRunEnds)
+{
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file full");
+  command("jam protocol steps 70");
+  command("write_restart jam.restart");
+  command("jam protocol");
+  const auto uninterrupted = jam_fix()->fit();
+  const std::size_t states = jam_fix()->history.size();
+
+  start();
+  command("read_restart jam.restart");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
+  ASSERT_EQ(jam_fix()->history.size(), 70u);
+  command("jam protocol");
+  const auto resumed = jam_fix()->fit();
+  EXPECT_EQ(jam_fix()->history.size(), states);
+  EXPECT_NEAR(resumed.threshold.intercept, uninterrupted.threshold.intercept, 1e-8);
+}
+
+TEST_F(FixJamTest, BadParametersAreClearErrors)
+{
+  random_cubes(8);
+  EXPECT_THAT(error_of("fix p all jam target 0"), HasSubstr("target energy E_t must be > 0"));
+  EXPECT_THAT(error_of("fix p all jam strain 0.036"), HasSubstr("consolidation strain must compress"));
+  EXPECT_THAT(error_of("fix p all jam gamma -1"), HasSubstr("gamma must be > 0"));
+  EXPECT_THAT(error_of("fix p all jam floor 1"), HasSubstr("floor energy must be below the target"));
+  EXPECT_THAT(error_of("fix p all jam colour red"), HasSubstr("unknown keyword colour"));
+  EXPECT_THAT(error_of("jam nosuchfix"), HasSubstr("no fix with ID nosuchfix"));
+  command("fix protocol all jam");
+  command("pair_style none");
+  EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));
+}
