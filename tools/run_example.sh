@@ -4,5 +4,5 @@ set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 "$repo/tools/setup.sh"
 [ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-cd "$repo/examples/random"
-mpirun -np 2 ../../build/lmp -in in.random_tetra
+cd "$repo/examples/jam"
+mpirun -np 2 ../../build/lmp -in in.jam_tetra

@@ -22,7 +22,7 @@ namespace PolyGeom {
 struct JamParameters {
   double target = 3.2e-5;      // E_t, mean energy per particle
   double strain = -0.036;      // eps_V of consolidation (< 0: compression)
-  double gamma = 0.05;         // expansion strain gamma E^(1/(3m))
+  double gamma = 0.3;          // expansion strain gamma E^(1/(3m))
   double exponent = 2.0;       // m of the pair style
   double floor = 1.0e-14;      // expansion ends below this mean energy
   int max_steps = 2000;        // strain steps per stage

@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""Plots of a fix jam run from its output files (PREFIX.csv, PREFIX.json):
+  PREFIX_energy.png   energy against phi over consolidation and expansion, with the
+                      contact-depth extrapolation to phi_J as inset (paper Fig. 2 style)
+  PREFIX_scaling.png  log-log energy against phi - phi_J with the fitted exponent (Fig. 5 style)
+usage: tools/plot_jam.py PREFIX [PREFIX ...]   (Debian's /usr/bin/python3 with numpy, matplotlib)
+"""
+import csv
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def load(prefix):
+    with open(prefix + ".csv") as f:
+        rows = list(csv.DictReader(f))
+    with open(prefix + ".json") as f:
+        results = json.load(f)
+    col = lambda name, stage: np.array([float(r[name]) for r in rows if r["stage"] == stage])
+    return {s: {k: col(k, s) for k in ("phi", "energy", "depth")} for s in ("consolidate", "expand")}, results
+
+
+def plot_energy(prefix, data, results):
+    phi_j, ci = results["phi_J"]["value"], results["phi_J"]["ci95"]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for stage, style in (("consolidate", "o-"), ("expand", "s-")):
+        d = data[stage]
+        keep = d["energy"] > 0
+        ax.semilogy(d["phi"][keep], d["energy"][keep], style, ms=3, lw=0.8, label=stage)
+    ax.axvline(phi_j, color="k", ls="--", lw=0.8, label=f"$\\phi_J$ = {phi_j:.4f} $\\pm$ {ci:.4f}")
+    ax.set_xlabel("$\\phi$")
+    ax.set_ylabel("mean energy per particle $E$ / $Y V_p$")
+    ax.legend(loc="upper left", fontsize=8)
+    inset = ax.inset_axes([0.58, 0.12, 0.38, 0.38])
+    e = data["expand"]
+    keep = e["depth"] > 0
+    inset.plot(e["depth"][keep], e["phi"][keep], "s", ms=3)
+    dd = np.linspace(0, e["depth"][keep].max(), 20)
+    slope = np.polyfit(e["depth"][keep], e["phi"][keep], 1)[0]
+    inset.plot(dd, phi_j + slope * dd, "k-", lw=0.8)
+    inset.set_xlabel("depth $d$", fontsize=7)
+    inset.set_ylabel("$\\phi$", fontsize=7)
+    inset.tick_params(labelsize=6)
+    fig.tight_layout()
+    fig.savefig(prefix + "_energy.png", dpi=120)
+
+
+def plot_scaling(prefix, data, results):
+    phi_j = results["phi_J"]["value"]
+    beta, ci = results["beta"]["value"], results["beta"]["ci95"]
+    e = data["expand"]
+    keep = (e["phi"] > phi_j) & (e["energy"] > 0) & (e["depth"] > 0)
+    x, y = e["phi"][keep] - phi_j, e["energy"][keep]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.loglog(x, y, "s", ms=4, label="expansion states")
+    if len(x) > 1:
+        xx = np.geomspace(x.min(), x.max(), 20)
+        c = np.exp(np.mean(np.log(y) - beta * np.log(x)))
+        ax.loglog(xx, c * xx**beta, "k-", lw=0.8, label=f"$\\beta$ = {beta:.2f} $\\pm$ {ci:.2f}")
+    ax.set_xlabel("$\\phi - \\phi_J$")
+    ax.set_ylabel("$E$ / $Y V_p$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(prefix + "_scaling.png", dpi=120)
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    for prefix in sys.argv[1:]:
+        data, results = load(prefix)
+        plot_energy(prefix, data, results)
+        plot_scaling(prefix, data, results)
+        print(f"wrote {prefix}_energy.png and {prefix}_scaling.png")
+
+
+main()
