@@ -36,7 +36,7 @@ def plot_energy(prefix, data, results):
     ax.set_xlabel("$\\phi$")
     ax.set_ylabel("mean energy per particle $E$ / $Y V_p$")
     ax.legend(loc="upper left", fontsize=8)
-    inset = ax.inset_axes([0.58, 0.12, 0.38, 0.38])
+    inset = ax.inset_axes([0.33, 0.1, 0.3, 0.33])    # below the consolidation branch
     e = data["expand"]
     keep = e["depth"] > 0
     inset.plot(e["depth"][keep], e["phi"][keep], "s", ms=3)
