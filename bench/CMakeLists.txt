@@ -3,3 +3,12 @@ find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 add_executable(bench_overlap bench_overlap.cpp ${CMAKE_SOURCE_DIR}/tests/kernel/shape_corpus.cpp)
 target_link_libraries(bench_overlap PRIVATE polyhedron_kernel benchmark::benchmark ${QHULL_R_LIBRARY})
 target_compile_definitions(bench_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
+
+add_executable(bench_pair bench_pair.cpp)
+target_link_libraries(bench_pair PRIVATE lammps benchmark::benchmark)
+target_include_directories(bench_pair PRIVATE ${POLYHEDRON_DIR})
+target_compile_definitions(bench_pair PRIVATE POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(accuracy_overlap accuracy_overlap.cpp ${CMAKE_SOURCE_DIR}/tests/kernel/shape_corpus.cpp)
+target_link_libraries(accuracy_overlap PRIVATE polyhedron_kernel ${QHULL_R_LIBRARY})
+target_compile_definitions(accuracy_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")

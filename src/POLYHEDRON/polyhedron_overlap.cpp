@@ -85,12 +85,11 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
     nb_[g] = rab_ * b.normals[g];
     db_[g] = b.offsets[g] + nb_[g].dot(t);
   }
-  select_candidates(t);
-  if (separated_by_face_planes()) return false;
+  if (select_planes(t) || separated_by_face_planes(t)) return false;
 
   clipped_.clear();
-  clip_faces(a, a.vertices, faces_a_, a.normals, a.offsets, planes_b_, nb_, db_, dist_a_in_b_, true);
-  clip_faces(b, vb_, faces_b_, nb_, db_, planes_a_, a.normals, a.offsets, dist_b_in_a_, false);
+  clip_faces(a, a.vertices, faces_a_, a.normals, a.offsets, planes_b_, nb_, db_, dist_a_in_b_, masks_a_in_b_, true);
+  clip_faces(b, vb_, faces_b_, nb_, db_, planes_a_, a.normals, a.offsets, dist_b_in_a_, masks_b_in_a_, false);
   if (clipped_.empty()) return false;
 
   // A reference point inside the intersection keeps the pyramid heights small and accurate.
@@ -152,59 +151,79 @@ double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const Con
 }
 
 /* ----------------------------------------------------------------------
-   bounding-sphere culling: only planes that cut the other particle's
-   bounding sphere can clip it, only faces that reach into the other's
-   bounding sphere can bound the intersection (t: B's centre, A frame)
+   only planes that cut the other particle's bounding sphere can separate
+   or clip it (t: B's centre in A's frame); true when a plane has the other's
+   whole bounding sphere outside, which separates the pair at once
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::select_candidates(const Vec3 &t)
+bool OverlapCalculator::select_planes(const Vec3 &t)
 {
   const ConvexShape &a = *a_, &b = *b_;
   planes_a_.clear();
   planes_b_.clear();
-  faces_a_.clear();
-  faces_b_.clear();
   for (std::size_t f = 0; f < a.faces.size(); ++f) {
-    if (a.normals[f].dot(t) - a.offsets[f] > -b.circumradius) planes_a_.push_back((int) f);
-    if ((a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
-      faces_a_.push_back((int) f);
+    const double centre = a.normals[f].dot(t) - a.offsets[f];
+    if (centre >= b.circumradius) return true;
+    if (centre > -b.circumradius) planes_a_.push_back((int) f);
   }
   for (std::size_t g = 0; g < b.faces.size(); ++g) {
+    if (-db_[g] >= a.circumradius) return true;
     if (db_[g] < a.circumradius) planes_b_.push_back((int) g);
-    const Vec3 centre = rab_ * b.face_centres[g] + t;
-    if (centre.squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2)) faces_b_.push_back((int) g);
   }
+  return false;
 }
 
 /* ----------------------------------------------------------------------
    signed distances of each shape's vertices to the other's candidate
-   planes; true when one plane has the whole other shape on or outside it
+   planes; true when one plane has the whole other shape on or outside it.
+   A face can bound the intersection only if the other shape reaches its
+   plane (on it counts for A, so that flush faces are kept once) and its
+   bounding sphere meets the other's: those faces are listed for clipping.
 ------------------------------------------------------------------------- */
 
-bool OverlapCalculator::separated_by_face_planes()
+bool OverlapCalculator::separated_by_face_planes(const Vec3 &t)
 {
   const ConvexShape &a = *a_, &b = *b_;
   const std::size_t nva = a.vertices.size(), nvb = vb_.size();
   dist_b_in_a_.resize(a.faces.size() * nvb);
   dist_a_in_b_.resize(b.faces.size() * nva);
+  masks_b_in_a_.resize(2 * a.faces.size() * b.mask_words);
+  masks_a_in_b_.resize(2 * b.faces.size() * a.mask_words);
+  faces_a_.clear();
+  faces_b_.clear();
 
   for (int f : planes_a_) {
     double *row = &dist_b_in_a_[f * nvb];
-    bool all_outside = true;
+    std::uint64_t *out = &masks_b_in_a_[2 * f * b.mask_words], *nonneg = out + b.mask_words;
+    std::fill(out, out + 2 * b.mask_words, 0);
+    double lowest = HUGE_VAL, highest = -HUGE_VAL;
     for (std::size_t v = 0; v < nvb; ++v) {
       row[v] = snapped(a.normals[f].dot(vb_[v]) - a.offsets[f], snap_);
-      all_outside = all_outside && row[v] >= 0.0;
+      lowest = std::min(lowest, row[v]);
+      highest = std::max(highest, row[v]);
+      out[v / 64] |= std::uint64_t(row[v] > 0.0) << (v % 64);
+      nonneg[v / 64] |= std::uint64_t(row[v] >= 0.0) << (v % 64);
     }
-    if (all_outside) return true;
+    if (lowest >= 0.0) return true;
+    if (highest >= 0.0 &&
+        (a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
+      faces_a_.push_back(f);
   }
   for (int g : planes_b_) {
     double *row = &dist_a_in_b_[g * nva];
-    bool all_outside = true;
+    std::uint64_t *out = &masks_a_in_b_[2 * g * a.mask_words], *nonneg = out + a.mask_words;
+    std::fill(out, out + 2 * a.mask_words, 0);
+    double lowest = HUGE_VAL, highest = -HUGE_VAL;
     for (std::size_t u = 0; u < nva; ++u) {
       row[u] = snapped(nb_[g].dot(a.vertices[u]) - db_[g], snap_);
-      all_outside = all_outside && row[u] >= 0.0;
+      lowest = std::min(lowest, row[u]);
+      highest = std::max(highest, row[u]);
+      out[u / 64] |= std::uint64_t(row[u] > 0.0) << (u % 64);
+      nonneg[u / 64] |= std::uint64_t(row[u] >= 0.0) << (u % 64);
     }
-    if (all_outside) return true;
+    if (lowest >= 0.0) return true;
+    if (highest > 0.0 && (rab_ * b.face_centres[g] + t).squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2))
+      faces_b_.push_back(g);
   }
   return false;
 }
@@ -221,34 +240,36 @@ void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec
                                    const std::vector<double> &own_offsets, const std::vector<int> &planes,
                                    const std::vector<Vec3> &other_normals,
                                    const std::vector<double> &other_offsets,
-                                   const std::vector<double> &dist, bool of_a)
+                                   const std::vector<double> &dist, const std::vector<std::uint64_t> &masks,
+                                   bool of_a)
 {
   const std::size_t nvert = own_vertices.size();
+  const int words = own.mask_words;
   for (int f : faces) {
     const auto &loop = own.faces[f];
+    const std::uint64_t *face = &own.face_masks[f * words];
     bool dropped = false;
-    bool any_cut = false;
+    cutting_.clear();
     for (std::size_t p = 0; p < planes.size() && !dropped; ++p) {
-      const double *row = &dist[planes[p] * nvert];
+      const std::uint64_t *out = &masks[2 * planes[p] * words], *nonneg = out + words;
       bool any_out = false, all_nonneg = true;
-      for (int v : loop) {
-        any_out = any_out || row[v] > 0.0;
-        all_nonneg = all_nonneg && row[v] >= 0.0;
+      for (int w = 0; w < words; ++w) {
+        any_out = any_out || (out[w] & face[w]) != 0;
+        all_nonneg = all_nonneg && (nonneg[w] & face[w]) == face[w];
       }
       dropped = all_nonneg && (any_out || !of_a);
-      any_cut = any_cut || any_out;
+      if (any_out) cutting_.push_back(planes[p]);
     }
     if (dropped) continue;
 
     poly_.clear();
     for (int v : loop) poly_.push_back(own_vertices[v]);
-    if (any_cut)
-      for (std::size_t p = 0; p < planes.size() && poly_.size() >= 3; ++p) {
-        const int g = planes[p];
-        const double *row = &dist[g * nvert];
-        if (std::any_of(loop.begin(), loop.end(), [row](int v) { return row[v] > 0.0; }))
-          clip_polygon(poly_, other_normals[g], other_offsets[g]);
-      }
+    // the first cut of the original face reuses the tabulated distances
+    pdist_.clear();
+    if (!cutting_.empty())
+      for (int v : loop) pdist_.push_back(dist[cutting_[0] * nvert + v]);
+    for (std::size_t p = 0; p < cutting_.size() && poly_.size() >= 3; ++p)
+      clip_polygon(poly_, other_normals[cutting_[p]], other_offsets[cutting_[p]], p == 0);
     if (poly_.size() < 3) continue;
 
     const Vec3 &n = own_normals[f];
@@ -266,14 +287,17 @@ void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec
 }
 
 /* ----------------------------------------------------------------------
-   Sutherland-Hodgman step: keep the part of a convex polygon with n·p <= d
+   Sutherland-Hodgman step: keep the part of a convex polygon with n·p <= d;
+   with have_distances, pdist_ already holds the vertices' snapped distances
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d)
+void OverlapCalculator::clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d, bool have_distances)
 {
   const std::size_t k = poly.size();
-  pdist_.resize(k);
-  for (std::size_t i = 0; i < k; ++i) pdist_[i] = snapped(n.dot(poly[i]) - d, snap_);
+  if (!have_distances) {
+    pdist_.resize(k);
+    for (std::size_t i = 0; i < k; ++i) pdist_[i] = snapped(n.dot(poly[i]) - d, snap_);
+  }
   scratch_.clear();
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = (i + 1) % k;

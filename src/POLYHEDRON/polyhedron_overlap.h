@@ -88,23 +88,27 @@ class OverlapCalculator {
     double offset;     // plane offset, A frame
   };
 
-  void select_candidates(const Vec3 &t);
-  bool separated_by_face_planes();
+  bool select_planes(const Vec3 &t);
+  bool separated_by_face_planes(const Vec3 &t);
   void clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices, const std::vector<int> &faces,
                   const std::vector<Vec3> &own_normals, const std::vector<double> &own_offsets,
                   const std::vector<int> &planes, const std::vector<Vec3> &other_normals,
-                  const std::vector<double> &other_offsets, const std::vector<double> &dist, bool of_a);
-  void clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d);
+                  const std::vector<double> &other_offsets, const std::vector<double> &dist,
+                  const std::vector<std::uint64_t> &masks, bool of_a);
+  void clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d, bool have_distances);
   Topology classify(const ConvexShape &a, const ConvexShape &b, const Vec3 &normal, double area) const;
 
   double snap_ = 0.0;
   Mat3 rab_;                        // B body frame -> A body frame
   std::vector<int> planes_a_, planes_b_;    // planes that cut the other's bounding sphere
-  std::vector<int> faces_a_, faces_b_;      // faces that reach into the other's bounding sphere
+  std::vector<int> faces_a_, faces_b_;      // faces that can bound the intersection
+  std::vector<int> cutting_;                // planes that cut the face being clipped
   std::vector<Vec3> vb_;            // B's vertices, A frame
   std::vector<Vec3> nb_;            // B's normals, A frame
   std::vector<double> db_;          // B's offsets, A frame
   std::vector<double> dist_b_in_a_, dist_a_in_b_;    // [plane * nvert + vert], snapped, candidate rows only
+  // per candidate plane two vertex bit sets: distance > 0, then distance >= 0
+  std::vector<std::uint64_t> masks_b_in_a_, masks_a_in_b_;
   std::vector<Vec3> poly_, scratch_;
   std::vector<double> pdist_;
   std::vector<ClippedFace> clipped_;

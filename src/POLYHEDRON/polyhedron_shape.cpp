@@ -339,6 +339,10 @@ ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
 
   shape.vertices = vertices;
   shape.faces = faces;
+  shape.mask_words = (int) (vertices.size() + 63) / 64;
+  shape.face_masks.assign(faces.size() * shape.mask_words, 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int v : faces[f]) shape.face_masks[f * shape.mask_words + v / 64] |= std::uint64_t(1) << (v % 64);
   for (const auto &entry : directed)
     if (entry.first.first < entry.first.second)
       shape.edges.push_back({{entry.first.first, entry.first.second},

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <istream>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,8 @@ struct ConvexShape {
   std::vector<double> face_areas;
   std::vector<Vec3> face_centres;         // mean of each face's vertices
   std::vector<double> face_radii;         // bounding-sphere radius of each face about its centre
+  int mask_words = 0;                     // 64-bit words of a vertex bit set
+  std::vector<std::uint64_t> face_masks;  // [face * mask_words + w]: the face's vertices as bits
   std::vector<Edge> edges;
   double volume = 0.0;
   double area = 0.0;
