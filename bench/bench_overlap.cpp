@@ -51,7 +51,7 @@ const std::vector<PosePair> &poses(const std::string &na, const std::string &nb,
   return list;
 }
 
-void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r)
+void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r, unsigned want)
 {
   const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
   const auto &list = poses(na, nb, r);
@@ -60,33 +60,7 @@ void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r
   std::size_t i = 0;
   for (auto _ : state) {
     const PosePair &p = list[i++ & 255];
-    calc.compute(a, p.a, b, p.b, out, WANT_GRADIENT | WANT_TORQUE);
-    benchmark::DoNotOptimize(out);
-  }
-}
-
-void BM_KernelVolumeOnly(benchmark::State &state, std::string na, std::string nb, Regime r)
-{
-  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
-  const auto &list = poses(na, nb, r);
-  OverlapCalculator calc;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const PosePair &p = list[i++ & 255];
-    benchmark::DoNotOptimize(calc.volume(a, p.a, b, p.b));
-  }
-}
-
-void BM_KernelWithContact(benchmark::State &state, std::string na, std::string nb, Regime r)
-{
-  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
-  const auto &list = poses(na, nb, r);
-  OverlapCalculator calc;
-  Overlap out;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const PosePair &p = list[i++ & 255];
-    calc.compute(a, p.a, b, p.b, out, WANT_ALL);
+    calc.compute(a, p.a, b, p.b, out, want);
     benchmark::DoNotOptimize(out);
   }
 }
@@ -106,9 +80,9 @@ const int REGISTERED = [] {
   for (const char *name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"})
     for (Regime r : {SEPARATED, TOUCHING, DEEP}) {
       const std::string tag = std::string(name) + "/" + REGIME_NAMES[r];
-      benchmark::RegisterBenchmark(("kernel/" + tag).c_str(), BM_Kernel, name, name, r);
-      benchmark::RegisterBenchmark(("volume_only/" + tag).c_str(), BM_KernelVolumeOnly, name, name, r);
-      benchmark::RegisterBenchmark(("with_contact/" + tag).c_str(), BM_KernelWithContact, name, name, r);
+      benchmark::RegisterBenchmark(("kernel/" + tag).c_str(), BM_Kernel, name, name, r, WANT_GRADIENT | WANT_TORQUE);
+      benchmark::RegisterBenchmark(("volume_only/" + tag).c_str(), BM_Kernel, name, name, r, WANT_VOLUME);
+      benchmark::RegisterBenchmark(("with_contact/" + tag).c_str(), BM_Kernel, name, name, r, WANT_ALL);
       if (r != SEPARATED) benchmark::RegisterBenchmark(("qhull_oracle/" + tag).c_str(), BM_QhullOracle, name, name, r);
     }
   return 0;

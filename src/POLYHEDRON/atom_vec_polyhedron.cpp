@@ -53,6 +53,15 @@ AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp), quat(nullptr)
   fields_data_vel = (char *) "id v";
 }
 
+/* ---------------------------------------------------------------------- */
+
+AtomVecPolyhedron *AtomVecPolyhedron::require(LAMMPS *lmp, const std::string &who)
+{
+  auto avec = dynamic_cast<AtomVecPolyhedron *>(lmp->atom->style_match("polyhedron"));
+  if (!avec) lmp->error->all(FLERR, "{} requires atom_style polyhedron", who);
+  return avec;
+}
+
 /* ----------------------------------------------------------------------
    Atom keeps our field's address in its peratom list; a later atom_style
    command would otherwise find this stale entry first

@@ -37,6 +37,9 @@ class AtomVecPolyhedron : public AtomVec {
   int property_atom(char *) override;
   void pack_property_atom(int, double *, int, int) override;
 
+  // the atom style, or an error saying that `who` needs it
+  static AtomVecPolyhedron *require(class LAMMPS *, const std::string &who);
+
   // rigid shape of atom type t (1-based), body frame, centroid at the origin
   const PolyGeom::ConvexShape &shape(int t) const { return shapes[t - 1]; }
   int nshapes() const { return (int) shapes.size(); }

@@ -32,8 +32,7 @@ ComputePolyhedronFnorm::ComputePolyhedronFnorm(LAMMPS *lmp, int narg, char **arg
 
 void ComputePolyhedronFnorm::init()
 {
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
-  if (!avec) error->all(FLERR, "Compute polyhedron/fnorm requires atom_style polyhedron");
+  avec = AtomVecPolyhedron::require(lmp, "Compute polyhedron/fnorm");
 }
 
 /* ----------------------------------------------------------------------

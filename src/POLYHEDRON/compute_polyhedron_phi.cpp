@@ -31,8 +31,7 @@ ComputePolyhedronPhi::ComputePolyhedronPhi(LAMMPS *lmp, int narg, char **arg) :
 
 void ComputePolyhedronPhi::init()
 {
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
-  if (!avec) error->all(FLERR, "Compute polyhedron/phi requires atom_style polyhedron");
+  avec = AtomVecPolyhedron::require(lmp, "Compute polyhedron/phi");
 }
 
 /* ----------------------------------------------------------------------

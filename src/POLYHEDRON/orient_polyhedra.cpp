@@ -31,8 +31,7 @@ using namespace LAMMPS_NS;
 
 void OrientPolyhedra::command(int narg, char **arg)
 {
-  auto avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
-  if (!avec) error->all(FLERR, "orient_polyhedra requires atom_style polyhedron");
+  auto avec = AtomVecPolyhedron::require(lmp, "orient_polyhedra");
   if (domain->box_exist == 0) error->all(FLERR, "orient_polyhedra command before simulation box is defined");
   if (narg < 2) error->all(FLERR, "Illegal orient_polyhedra command: expected group-ID and random or quat");
   const int igroup = group->find(arg[0]);

@@ -198,8 +198,7 @@ void PairPolyhedronOverlap::coeff(int narg, char **arg)
 
 void PairPolyhedronOverlap::init_style()
 {
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
-  if (!avec) error->all(FLERR, "Pair style polyhedron/overlap requires atom_style polyhedron");
+  avec = AtomVecPolyhedron::require(lmp, "Pair style polyhedron/overlap");
   neighbor->request(this, instance_me);
 
   // orientations become extra per-atom dofs; the request list is rebuilt for every minimize

@@ -25,8 +25,7 @@ using namespace LAMMPS_NS;
 
 void WriteShapes::command(int narg, char **arg)
 {
-  auto avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
-  if (!avec) error->all(FLERR, "write_shapes requires atom_style polyhedron");
+  auto avec = AtomVecPolyhedron::require(lmp, "write_shapes");
   if (narg != 1) error->all(FLERR, "Illegal write_shapes command: expected a file prefix");
   if (comm->me != 0) return;
   for (int t = 1; t <= avec->nshapes(); t++) {

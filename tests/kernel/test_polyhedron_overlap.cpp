@@ -200,8 +200,8 @@ TEST(PolyhedronOverlapHardCases, TinyOverlapsStayPositiveAndAccurate)
     EXPECT_TRUE(o.grad_xA.allFinite());
     EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
   }
-  // documented bound (doc/pair_polyhedron_overlap.rst): relative error < 1e-7 from 1e-15 V_p up
-  EXPECT_LT(worst, 1e-7);
+  // documented (doc/pair_polyhedron_overlap.rst, bench/README.md): 2e-11 at 1e-15 V_p
+  EXPECT_LT(worst, 1e-10);
 }
 
 TEST(PolyhedronOverlapHardCases, DeepOverlap)
