@@ -73,19 +73,21 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
 
   const Mat3 ra = pa.q.toRotationMatrix();
   rab_ = ra.transpose() * pb.q.toRotationMatrix();    // B body frame -> A body frame
-  const Vec3 t = ra.transpose() * dx;                            // B's centroid in A's frame
+  const Vec3 t = ra.transpose() * dx;                  // B's centroid in A's frame
   snap_ = SNAP_TOLERANCE * rsum;
 
+  // B's planes first: a bounding sphere outside one of them settles the pair before B's vertices move
   const std::size_t nvb = b.vertices.size(), nfb = b.faces.size();
-  vb_.resize(nvb);
   nb_.resize(nfb);
   db_.resize(nfb);
-  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab_ * b.vertices[v] + t;
   for (std::size_t g = 0; g < nfb; ++g) {
     nb_[g] = rab_ * b.normals[g];
     db_[g] = b.offsets[g] + nb_[g].dot(t);
   }
-  if (select_planes(t) || separated_by_face_planes(t)) return false;
+  if (select_planes(t)) return false;
+  vb_.resize(nvb);
+  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab_ * b.vertices[v] + t;
+  if (separated_by_face_planes(t)) return false;
 
   clipped_.clear();
   clip_faces(a, a.vertices, faces_a_, a.normals, a.offsets, planes_b_, nb_, db_, dist_a_in_b_, masks_a_in_b_, true);
@@ -174,8 +176,30 @@ bool OverlapCalculator::select_planes(const Vec3 &t)
 }
 
 /* ----------------------------------------------------------------------
-   signed distances of each shape's vertices to the other's candidate
-   planes; true when one plane has the whole other shape on or outside it.
+   snapped signed distances of `vertices` to the plane n·x = d into `row`,
+   with two vertex bit sets (distance > 0, distance >= 0); {lowest, highest}
+------------------------------------------------------------------------- */
+
+std::pair<double, double> OverlapCalculator::tabulate(const Vec3 &n, double d, const std::vector<Vec3> &vertices,
+                                                      double *row, std::uint64_t *out, int words) const
+{
+  std::uint64_t *nonneg = out + words;
+  std::fill(out, out + 2 * words, 0);
+  double lowest = HUGE_VAL, highest = -HUGE_VAL;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    row[v] = snapped(n.dot(vertices[v]) - d, snap_);
+    lowest = std::min(lowest, row[v]);
+    highest = std::max(highest, row[v]);
+    out[v / 64] |= std::uint64_t(row[v] > 0.0) << (v % 64);
+    nonneg[v / 64] |= std::uint64_t(row[v] >= 0.0) << (v % 64);
+  }
+  return {lowest, highest};
+}
+
+/* ----------------------------------------------------------------------
+   distances of each shape's vertices to the other's candidate planes; true
+   when one plane has the whole other shape on or outside it. Only a plane
+   with the other's centroid outside can do that, so those go first.
    A face can bound the intersection only if the other shape reaches its
    plane (on it counts for A, so that flush faces are kept once) and its
    bounding sphere meets the other's: those faces are listed for clipping.
@@ -189,42 +213,34 @@ bool OverlapCalculator::separated_by_face_planes(const Vec3 &t)
   dist_a_in_b_.resize(b.faces.size() * nva);
   masks_b_in_a_.resize(2 * a.faces.size() * b.mask_words);
   masks_a_in_b_.resize(2 * b.faces.size() * a.mask_words);
+  reach_a_.resize(a.faces.size());
+  reach_b_.resize(b.faces.size());
+
+  for (const bool centre_outside : {true, false}) {
+    for (int f : planes_a_) {
+      if ((a.normals[f].dot(t) - a.offsets[f] > 0.0) != centre_outside) continue;
+      const auto range = tabulate(a.normals[f], a.offsets[f], vb_, &dist_b_in_a_[f * nvb],
+                                  &masks_b_in_a_[2 * f * b.mask_words], b.mask_words);
+      if (range.first >= 0.0) return true;
+      reach_a_[f] = range.second;
+    }
+    for (int g : planes_b_) {
+      if ((-db_[g] > 0.0) != centre_outside) continue;
+      const auto range =
+          tabulate(nb_[g], db_[g], a.vertices, &dist_a_in_b_[g * nva], &masks_a_in_b_[2 * g * a.mask_words], a.mask_words);
+      if (range.first >= 0.0) return true;
+      reach_b_[g] = range.second;
+    }
+  }
+
   faces_a_.clear();
   faces_b_.clear();
-
-  for (int f : planes_a_) {
-    double *row = &dist_b_in_a_[f * nvb];
-    std::uint64_t *out = &masks_b_in_a_[2 * f * b.mask_words], *nonneg = out + b.mask_words;
-    std::fill(out, out + 2 * b.mask_words, 0);
-    double lowest = HUGE_VAL, highest = -HUGE_VAL;
-    for (std::size_t v = 0; v < nvb; ++v) {
-      row[v] = snapped(a.normals[f].dot(vb_[v]) - a.offsets[f], snap_);
-      lowest = std::min(lowest, row[v]);
-      highest = std::max(highest, row[v]);
-      out[v / 64] |= std::uint64_t(row[v] > 0.0) << (v % 64);
-      nonneg[v / 64] |= std::uint64_t(row[v] >= 0.0) << (v % 64);
-    }
-    if (lowest >= 0.0) return true;
-    if (highest >= 0.0 &&
-        (a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
+  for (int f : planes_a_)
+    if (reach_a_[f] >= 0.0 && (a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
       faces_a_.push_back(f);
-  }
-  for (int g : planes_b_) {
-    double *row = &dist_a_in_b_[g * nva];
-    std::uint64_t *out = &masks_a_in_b_[2 * g * a.mask_words], *nonneg = out + a.mask_words;
-    std::fill(out, out + 2 * a.mask_words, 0);
-    double lowest = HUGE_VAL, highest = -HUGE_VAL;
-    for (std::size_t u = 0; u < nva; ++u) {
-      row[u] = snapped(nb_[g].dot(a.vertices[u]) - db_[g], snap_);
-      lowest = std::min(lowest, row[u]);
-      highest = std::max(highest, row[u]);
-      out[u / 64] |= std::uint64_t(row[u] > 0.0) << (u % 64);
-      nonneg[u / 64] |= std::uint64_t(row[u] >= 0.0) << (u % 64);
-    }
-    if (lowest >= 0.0) return true;
-    if (highest > 0.0 && (rab_ * b.face_centres[g] + t).squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2))
+  for (int g : planes_b_)
+    if (reach_b_[g] > 0.0 && (rab_ * b.face_centres[g] + t).squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2))
       faces_b_.push_back(g);
-  }
   return false;
 }
 

@@ -28,6 +28,10 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 namespace PolyGeom {
 
 using Mat3 = Eigen::Matrix3d;
@@ -90,6 +94,8 @@ class OverlapCalculator {
 
   bool select_planes(const Vec3 &t);
   bool separated_by_face_planes(const Vec3 &t);
+  std::pair<double, double> tabulate(const Vec3 &n, double d, const std::vector<Vec3> &vertices, double *row,
+                                     std::uint64_t *out, int words) const;
   void clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices, const std::vector<int> &faces,
                   const std::vector<Vec3> &own_normals, const std::vector<double> &own_offsets,
                   const std::vector<int> &planes, const std::vector<Vec3> &other_normals,
@@ -109,6 +115,7 @@ class OverlapCalculator {
   std::vector<double> dist_b_in_a_, dist_a_in_b_;    // [plane * nvert + vert], snapped, candidate rows only
   // per candidate plane two vertex bit sets: distance > 0, then distance >= 0
   std::vector<std::uint64_t> masks_b_in_a_, masks_a_in_b_;
+  std::vector<double> reach_a_, reach_b_;    // largest distance of the other's vertices, per candidate plane
   std::vector<Vec3> poly_, scratch_;
   std::vector<double> pdist_;
   std::vector<ClippedFace> clipped_;
