@@ -198,8 +198,7 @@ std::pair<double, double> OverlapCalculator::tabulate(const Vec3 &n, double d, c
 
 /* ----------------------------------------------------------------------
    distances of each shape's vertices to the other's candidate planes; true
-   when one plane has the whole other shape on or outside it. Only a plane
-   with the other's centroid outside can do that, so those go first.
+   when one plane has the whole other shape on or outside it.
    A face can bound the intersection only if the other shape reaches its
    plane (on it counts for A, so that flush faces are kept once) and its
    bounding sphere meets the other's: those faces are listed for clipping.
@@ -216,21 +215,17 @@ bool OverlapCalculator::separated_by_face_planes(const Vec3 &t)
   reach_a_.resize(a.faces.size());
   reach_b_.resize(b.faces.size());
 
-  for (const bool centre_outside : {true, false}) {
-    for (int f : planes_a_) {
-      if ((a.normals[f].dot(t) - a.offsets[f] > 0.0) != centre_outside) continue;
-      const auto range = tabulate(a.normals[f], a.offsets[f], vb_, &dist_b_in_a_[f * nvb],
-                                  &masks_b_in_a_[2 * f * b.mask_words], b.mask_words);
-      if (range.first >= 0.0) return true;
-      reach_a_[f] = range.second;
-    }
-    for (int g : planes_b_) {
-      if ((-db_[g] > 0.0) != centre_outside) continue;
-      const auto range =
-          tabulate(nb_[g], db_[g], a.vertices, &dist_a_in_b_[g * nva], &masks_a_in_b_[2 * g * a.mask_words], a.mask_words);
-      if (range.first >= 0.0) return true;
-      reach_b_[g] = range.second;
-    }
+  for (int f : planes_a_) {
+    const auto range = tabulate(a.normals[f], a.offsets[f], vb_, &dist_b_in_a_[f * nvb],
+                                &masks_b_in_a_[2 * f * b.mask_words], b.mask_words);
+    if (range.first >= 0.0) return true;
+    reach_a_[f] = range.second;
+  }
+  for (int g : planes_b_) {
+    const auto range =
+        tabulate(nb_[g], db_[g], a.vertices, &dist_a_in_b_[g * nva], &masks_a_in_b_[2 * g * a.mask_words], a.mask_words);
+    if (range.first >= 0.0) return true;
+    reach_b_[g] = range.second;
   }
 
   faces_a_.clear();
