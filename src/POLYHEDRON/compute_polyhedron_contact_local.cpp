@@ -44,8 +44,7 @@ ComputePolyhedronContactLocal::~ComputePolyhedronContactLocal()
 
 void ComputePolyhedronContactLocal::init()
 {
-  pair = dynamic_cast<PairPolyhedronOverlap *>(force->pair_match("polyhedron/overlap", 1));
-  if (!pair) error->all(FLERR, "Compute polyhedron/contact/local requires pair_style polyhedron/overlap");
+  pair = PairPolyhedronOverlap::require(lmp, "Compute polyhedron/contact/local");
 }
 
 /* ----------------------------------------------------------------------

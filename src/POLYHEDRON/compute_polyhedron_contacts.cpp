@@ -47,8 +47,7 @@ ComputePolyhedronContacts::~ComputePolyhedronContacts()
 
 void ComputePolyhedronContacts::init()
 {
-  pair = dynamic_cast<PairPolyhedronOverlap *>(force->pair_match("polyhedron/overlap", 1));
-  if (!pair) error->all(FLERR, "Compute polyhedron/contacts requires pair_style polyhedron/overlap");
+  pair = PairPolyhedronOverlap::require(lmp, "Compute polyhedron/contacts");
 }
 
 /* ---------------------------------------------------------------------- */

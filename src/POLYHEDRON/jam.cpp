@@ -46,8 +46,7 @@ void Jam::command(int narg, char **arg)
     limit = utils::inumeric(FLERR, arg[2], false, lmp);
     if (limit < 1) error->all(FLERR, "jam: steps must be a positive integer");
   }
-  auto pair = dynamic_cast<PairPolyhedronOverlap *>(force->pair_match("polyhedron/overlap", 1));
-  if (!pair) error->all(FLERR, "jam requires pair_style polyhedron/overlap");
+  auto pair = PairPolyhedronOverlap::require(lmp, "jam");
   if (!domain->xperiodic || !domain->yperiodic || !domain->zperiodic || domain->triclinic)
     error->all(FLERR, "jam requires an orthogonal box periodic in x, y and z");
   if (atom->natoms == 0) error->all(FLERR, "jam: there are no particles");

@@ -60,6 +60,15 @@ PairPolyhedronOverlap::~PairPolyhedronOverlap()
 
 /* ---------------------------------------------------------------------- */
 
+PairPolyhedronOverlap *PairPolyhedronOverlap::require(LAMMPS *lmp, const std::string &who)
+{
+  auto pair = dynamic_cast<PairPolyhedronOverlap *>(lmp->force->pair_match("polyhedron/overlap", 1));
+  if (!pair) lmp->error->all(FLERR, "{} requires pair_style polyhedron/overlap", who);
+  return pair;
+}
+
+/* ---------------------------------------------------------------------- */
+
 PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 {
   const double *q = avec->quat[i];

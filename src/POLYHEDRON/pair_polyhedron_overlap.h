@@ -19,6 +19,7 @@ PairStyle(polyhedron/overlap,PairPolyhedronOverlap);
 #include "pair.h"
 #include "polyhedron_overlap.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -53,6 +54,9 @@ class PairPolyhedronOverlap : public Pair {
   void min_xf_get(int) override;
   void min_x_set(int) override;
   double memory_usage() override;
+
+  // the pair style in use, or an error saying that `who` needs it
+  static PairPolyhedronOverlap *require(class LAMMPS *, const std::string &who);
 
   // every touching pair once across all ranks (each rank lists its share)
   void collect_contacts(std::vector<PolyhedronContact> &);
