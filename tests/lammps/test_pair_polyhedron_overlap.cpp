@@ -88,6 +88,8 @@ class PairPolyhedronOverlap : public LammpsTest {
   }
 
   Compute *compute(const std::string &id) { return lmp->modify->compute[lmp->modify->find_compute(id)]; }
+
+  void separate_two_cubes(const std::string &style);
 };
 
 TEST_F(PairPolyhedronOverlap, ForcesAndTorquesMatchFiniteDifferencesForEveryPlatonicSolid)
@@ -172,6 +174,15 @@ TEST_F(PairPolyhedronOverlap, TheTwoParticleSceneGivesTheOverlapVolume)
 
 TEST_F(PairPolyhedronOverlap, TwoOverlappingCubesSeparate)
 {
+  for (const char *style : {"cg", "sd"}) {
+    SCOPED_TRACE(style);
+    start();
+    separate_two_cubes(style);
+  }
+}
+
+void PairPolyhedronOverlap::separate_two_cubes(const std::string &style)
+{
   command("units lj");
   command("atom_style polyhedron " + library() + " cube");
   command("region box block -4 4 -4 4 -4 4");
@@ -182,7 +193,7 @@ TEST_F(PairPolyhedronOverlap, TwoOverlappingCubesSeparate)
   command("set atom 2 x 0.8");
   command("pair_style polyhedron/overlap");
   command("pair_coeff * * 1.0");
-  command("min_style cg");
+  command("min_style " + style);
   command("min_modify line forcezero");
   EXPECT_GT(energy(), 1e-3);
   command("minimize 0 0 1000 10000");
