@@ -75,8 +75,14 @@ void OrientPolyhedra::command(int narg, char **arg)
     if (seed > 0) {
       random.reset(seed, atom->x[i]);
       PolyGeom::Quat g;
-      do g = PolyGeom::Quat(random.gaussian(), random.gaussian(), random.gaussian(), random.gaussian());
-      while (g.squaredNorm() < 1.0e-12);
+      do {
+        // one statement per draw: C++ leaves the order of evaluating function arguments open
+        const double z = random.gaussian();
+        const double y = random.gaussian();
+        const double x = random.gaussian();
+        const double w = random.gaussian();
+        g = PolyGeom::Quat(w, x, y, z);
+      } while (g.squaredNorm() < 1.0e-12);
       g.normalize();
       if (max_angle > 0.0) {
         // rotation by a uniform angle in [0, max_angle] about a random axis, applied in space
