@@ -32,3 +32,7 @@ add_test(NAME PairPolyhedronOverlap.RankInvariance
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/pair_ranks.sh $<TARGET_FILE:lmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/lammps ${CMAKE_SOURCE_DIR}/potentials
           ${CMAKE_CURRENT_BINARY_DIR}/pair_ranks 1 2 3 4)
+
+# Structure analysis tool (g(r), F(r), nematic S) on packings with known answers.
+add_test(NAME StructureTool.KnownPackings
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_structure.py ${CMAKE_SOURCE_DIR})

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""Checks of tools/structure.py on packings with known answers: an aligned simple-cubic crystal of
+cubes (S = 1, face-face anti-alignment F = -1 at the nearest-neighbour distance, first g(r) peak
+at R_min) and uniformly random orientations (S small). usage: test_structure.py REPO_ROOT"""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+root = sys.argv[1]
+tool = os.path.join(root, "tools", "structure.py")
+shapes = os.path.join(root, "potentials", "platonic.poly")
+failures = []
+
+
+def check(name, ok, detail):
+    print(f"{'ok' if ok else 'FAIL'}: {name} ({detail})")
+    if not ok:
+        failures.append(name)
+
+
+def write_dump(path, x, q, side):
+    with open(path, "w") as f:
+        f.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{len(x)}\nITEM: BOX BOUNDS pp pp pp\n")
+        for _ in range(3):
+            f.write(f"0 {side}\n")
+        f.write("ITEM: ATOMS id type x y z c_q[1] c_q[2] c_q[3] c_q[4]\n")
+        for i, (p, r) in enumerate(zip(x, q)):
+            f.write(f"{i + 1} 1 {p[0]} {p[1]} {p[2]} {r[0]} {r[1]} {r[2]} {r[3]}\n")
+
+
+def run(dump, *extra):
+    out = subprocess.run([sys.executable, tool, dump, shapes, "cube", "--out", dump, *extra],
+                         capture_output=True, text=True, check=True).stdout
+    s = float(out.split("nematic S")[1].split()[0])
+    rows = np.genfromtxt(dump + "_rdf.csv", delimiter=",", names=True)
+    return s, rows
+
+
+with tempfile.TemporaryDirectory() as work:
+    # 6x6x6 aligned cubes at spacing 1.02, all rotated by one common quaternion
+    grid = np.array([[i, j, k] for i in range(6) for j in range(6) for k in range(6)], float) * 1.02 + 0.51
+    common = np.array([0.9, 0.1, -0.3, 0.2])
+    common /= np.linalg.norm(common)
+    dump = os.path.join(work, "crystal.dump")
+    write_dump(dump, grid, np.tile(common, (len(grid), 1)), 6 * 1.02)
+    s, rows = run(dump, "--bins", "60")
+    check("aligned crystal: S = 1", abs(s - 1.0) < 1e-12, f"S = {s:.15f}")
+    first = rows[np.argmax(rows["g"] > 0)]
+    width = rows["r_over_rmin"][1] - rows["r_over_rmin"][0]
+    check("first g(r) shell at R_min", abs(first["r_over_rmin"] - 1.0) <= width, f"r/R_min = {first['r_over_rmin']:.4f}")
+    check("face-face anti-alignment F = -1 there", abs(first["F"] + 1.0) < 1e-12, f"F = {first['F']:.15f}")
+
+    rng = np.random.default_rng(7)
+    q = rng.normal(size=(len(grid), 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    dump = os.path.join(work, "random.dump")
+    write_dump(dump, grid, q, 6 * 1.02)
+    s, rows = run(dump)
+    # matching each particle's axes to the reference axes biases S up: random cubes give about 0.5
+    # (the paper's orientationally disordered octahedra: ~0.6), far from the aligned 1
+    check("random orientations: S well below 1", s < 0.65, f"S = {s:.4f}")
+    check("random orientations: F above -1", np.nanmin(rows["F"]) > -0.999, f"min F = {np.nanmin(rows['F']):.4f}")
+
+print(f"{5 - len(failures)} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
