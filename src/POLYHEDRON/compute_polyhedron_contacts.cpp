@@ -58,7 +58,9 @@ void ComputePolyhedronContacts::compute_vector()
   std::vector<PolyhedronContact> contacts;
   pair->collect_contacts(contacts);
 
-  double local[NVALUES - 1] = {0.0};    // count, 5 per-topology counts, sum of depths (max kept apart)
+  // summed over ranks: contact count, counts per topology (indices 1-5 = Topology), sum of depths
+  constexpr int NSUMS = 7;
+  double local[NSUMS] = {0.0};
   double vmax = 0.0;
   for (const auto &c : contacts) {
     local[0] += 1.0;
@@ -66,13 +68,12 @@ void ComputePolyhedronContacts::compute_vector()
     local[6] += c.depth;
     vmax = std::max(vmax, c.volume_fraction);
   }
-  double total[NVALUES - 1], vmax_all;
-  MPI_Allreduce(local, total, NVALUES - 2, MPI_DOUBLE, MPI_SUM, world);
+  double total[NSUMS], vmax_all;
+  MPI_Allreduce(local, total, NSUMS, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&vmax, &vmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
 
   const double per_particle = atom->natoms > 0 ? 2.0 / atom->natoms : 0.0;
-  vector[0] = per_particle * total[0];
-  for (int k = 1; k <= 5; k++) vector[k] = per_particle * total[k];
+  for (int k = 0; k <= 5; k++) vector[k] = per_particle * total[k];
   vector[6] = vmax_all;
   vector[7] = total[0] > 0.0 ? total[6] / total[0] : 0.0;
   vector[8] = total[0];
