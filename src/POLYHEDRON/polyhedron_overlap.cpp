@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace PolyGeom {
 
@@ -26,6 +27,9 @@ const char *topology_name(Topology t)
 namespace {
 
   inline double snapped(double s, double tol) { return std::abs(s) <= tol ? 0.0 : s; }
+
+  // which slot of v's neighbours holds vertex w
+  inline int slot_of(const GraphVertex &v, int w) { return v.nbr[0] == w ? 0 : (v.nbr[1] == w ? 1 : 2); }
 
   enum class Feature { FACE, EDGE, VERTEX, COMPLEX };
 
@@ -65,34 +69,32 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
                                 const Pose &pb, Overlap &out, unsigned want)
 {
   out = Overlap();
-  a_ = &a;
-  b_ = &b;
   const double rsum = a.circumradius + b.circumradius;
   const Vec3 dx = pb.x - pa.x;
   if (dx.squaredNorm() >= rsum * rsum) return false;
 
-  const Mat3 ra = pa.q.toRotationMatrix();
-  rab_ = ra.transpose() * pb.q.toRotationMatrix();    // B body frame -> A body frame
-  const Vec3 t = ra.transpose() * dx;                  // B's centroid in A's frame
+  const Mat3 ra = pa.q.toRotationMatrix(), rb = pb.q.toRotationMatrix();
+  const Mat3 rab = ra.transpose() * rb;        // B body frame -> A body frame
+  const Vec3 ta = ra.transpose() * dx;         // B's centre, A frame
+  const Vec3 tb = -(rab.transpose() * ta);     // A's centre, B frame
   snap_ = SNAP_TOLERANCE * rsum;
 
-  // B's planes first: a bounding sphere outside one of them settles the pair before B's vertices move
-  const std::size_t nvb = b.vertices.size(), nfb = b.faces.size();
-  nb_.resize(nfb);
-  db_.resize(nfb);
-  for (std::size_t g = 0; g < nfb; ++g) {
-    nb_[g] = rab_ * b.normals[g];
-    db_[g] = b.offsets[g] + nb_[g].dot(t);
-  }
-  if (select_planes(t)) return false;
-  vb_.resize(nvb);
-  for (std::size_t v = 0; v < nvb; ++v) vb_[v] = rab_ * b.vertices[v] + t;
-  if (separated_by_face_planes(t)) return false;
+  // A plane with the other's bounding sphere outside, or the plane the other's centre lies
+  // farthest outside of with all the other's vertices on or outside it, separates the pair.
+  int facing_a, facing_b;
+  if (sphere_outside_a_plane(a, ta, b.circumradius, centre_out_a_, facing_a) ||
+      sphere_outside_a_plane(b, tb, a.circumradius, centre_out_b_, facing_b))
+    return false;
+  const double reach_b = reach_past_plane(a, facing_a, centre_out_a_, rab, ta, b);
+  const double reach_a = reach_past_plane(b, facing_b, centre_out_b_, rab.transpose(), tb, a);
+  if (reach_b <= snap_ || reach_a <= snap_) return false;
 
-  clipped_.clear();
-  clip_faces(a, a.vertices, faces_a_, a.normals, a.offsets, planes_b_, nb_, db_, dist_a_in_b_, masks_a_in_b_, true);
-  clip_faces(b, vb_, faces_b_, nb_, db_, planes_a_, a.normals, a.offsets, dist_b_in_a_, masks_b_in_a_, false);
-  if (clipped_.empty()) return false;
+  // clip the shape that reaches less far past the other's facing plane: the first cut then leaves
+  // a small piece, and a vertex poking into a face is cut along its own, short edges
+  const bool clip_b = reach_b < reach_a;
+  const ConvexShape &x = clip_b ? b : a, &y = clip_b ? a : b;
+  const Vec3 t = clip_b ? tb : ta;
+  if (!clip_by_planes(x, y, clip_b ? rab.transpose() : rab, t, clip_b ? centre_out_a_ : centre_out_b_)) return false;
 
   // A reference point inside the intersection keeps the pyramid heights small and accurate.
   double total_area = 0.0;
@@ -113,28 +115,31 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
   if (!(volume > 0.0)) return false;
   out.volume = volume;
 
-  Vec3 grad = Vec3::Zero(), rot_a = Vec3::Zero(), rot_b = Vec3::Zero();
+  // sums in x's frame: dV/dx_x, rotational gradients about x's and y's centres
+  const Mat3 &rx = clip_b ? rb : ra;
+  Vec3 grad = Vec3::Zero(), rot_x = Vec3::Zero(), rot_y = Vec3::Zero();
   if (want & (WANT_GRADIENT | WANT_CONTACT | WANT_TORQUE))
     for (const auto &c : clipped_)
-      if (c.of_a) grad += c.area * c.normal;
+      if (c.own) grad += c.area * c.normal;
   if (want & WANT_TORQUE) {
     for (const auto &c : clipped_) {
-      if (c.of_a)
-        rot_a += c.area * c.centroid.cross(c.normal);
+      if (c.own)
+        rot_x += c.area * c.centroid.cross(c.normal);
       else
-        rot_b += c.area * (c.centroid - t).cross(c.normal);
+        rot_y += c.area * (c.centroid - t).cross(c.normal);
     }
-    out.grad_rotA = ra * rot_a;
-    out.grad_rotB = ra * rot_b;
+    out.grad_rotA = rx * (clip_b ? rot_y : rot_x);
+    out.grad_rotB = rx * (clip_b ? rot_x : rot_y);
   }
-  if (want & WANT_GRADIENT) out.grad_xA = ra * grad;
+  const Vec3 grad_xa = rx * (clip_b ? -grad : grad);
+  if (want & WANT_GRADIENT) out.grad_xA = grad_xa;
   if (want & WANT_CONTACT) {
-    out.centroid = pa.x + ra * (ref + moment / volume);
+    out.centroid = (clip_b ? pb.x : pa.x) + rx * (ref + moment / volume);
     out.area = grad.norm();
     if (out.area > 0.0) {
       out.depth = volume / out.area;
-      out.normal = ra * (grad / out.area);
-      out.topology = classify(a, b, grad / out.area, out.area);
+      out.normal = grad_xa / out.area;
+      out.topology = classify(x, y, grad / out.area, out.area);
     } else {
       out.topology = Topology::OTHER;
     }
@@ -153,186 +158,200 @@ double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const Con
 }
 
 /* ----------------------------------------------------------------------
-   only planes that cut the other particle's bounding sphere can separate
-   or clip it (t: B's centre in A's frame); true when a plane has the other's
-   whole bounding sphere outside, which separates the pair at once
+   signed distance of the other's centre t (own frame) outside each face
+   plane of `own` into centre_out; true when the other's bounding sphere lies
+   wholly outside one. facing: the plane with t farthest outside.
 ------------------------------------------------------------------------- */
 
-bool OverlapCalculator::select_planes(const Vec3 &t)
+bool OverlapCalculator::sphere_outside_a_plane(const ConvexShape &own, const Vec3 &t, double other_radius,
+                                               std::vector<double> &centre_out, int &facing) const
 {
-  const ConvexShape &a = *a_, &b = *b_;
-  planes_a_.clear();
-  planes_b_.clear();
-  for (std::size_t f = 0; f < a.faces.size(); ++f) {
-    const double centre = a.normals[f].dot(t) - a.offsets[f];
-    if (centre >= b.circumradius) return true;
-    if (centre > -b.circumradius) planes_a_.push_back((int) f);
-  }
-  for (std::size_t g = 0; g < b.faces.size(); ++g) {
-    if (-db_[g] >= a.circumradius) return true;
-    if (db_[g] < a.circumradius) planes_b_.push_back((int) g);
+  const std::size_t nf = own.faces.size();
+  centre_out.resize(nf);
+  facing = 0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    centre_out[f] = own.normals[f].dot(t) - own.offsets[f];
+    if (centre_out[f] >= other_radius) return true;
+    if (centre_out[f] > centre_out[facing]) facing = (int) f;
   }
   return false;
 }
 
 /* ----------------------------------------------------------------------
-   snapped signed distances of `vertices` to the plane n·x = d into `row`,
-   with two vertex bit sets (distance > 0, distance >= 0); {lowest, highest}
+   how far the other's vertices reach into own's half-space `facing`
+   (r: other's frame -> own frame, t: other's centre in own's frame);
+   unbounded when the other's centre is inside, since no plane of own can
+   then separate
 ------------------------------------------------------------------------- */
 
-std::pair<double, double> OverlapCalculator::tabulate(const Vec3 &n, double d, const std::vector<Vec3> &vertices,
-                                                      double *row, std::uint64_t *out, int words) const
+double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, const std::vector<double> &centre_out,
+                                           const Mat3 &r, const Vec3 &t, const ConvexShape &other) const
 {
-  std::uint64_t *nonneg = out + words;
-  std::fill(out, out + 2 * words, 0);
-  double lowest = HUGE_VAL, highest = -HUGE_VAL;
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
-    row[v] = snapped(n.dot(vertices[v]) - d, snap_);
-    lowest = std::min(lowest, row[v]);
-    highest = std::max(highest, row[v]);
-    out[v / 64] |= std::uint64_t(row[v] > 0.0) << (v % 64);
-    nonneg[v / 64] |= std::uint64_t(row[v] >= 0.0) << (v % 64);
-  }
-  return {lowest, highest};
+  if (centre_out[facing] <= 0.0) return HUGE_VAL;
+  const Vec3 n = r.transpose() * own.normals[facing];    // in the other's frame
+  const double d = own.offsets[facing] - own.normals[facing].dot(t);
+  double reach = -HUGE_VAL;
+  for (const Vec3 &v : other.vertices) reach = std::max(reach, d - n.dot(v));
+  return reach;
 }
 
 /* ----------------------------------------------------------------------
-   distances of each shape's vertices to the other's candidate planes; true
-   when one plane has the whole other shape on or outside it.
-   A face can bound the intersection only if the other shape reaches its
-   plane (on it counts for A, so that flush faces are kept once) and its
-   bounding sphere meets the other's: those faces are listed for clipping.
+   x ∩ y as x clipped by y's planes (r: y's frame -> x's frame, t: y's
+   centre in x's frame, x_out: x's centre outside each plane of y), taking
+   the planes that x's centre lies farthest outside first; the faces of the
+   result go to clipped_. False when the intersection is empty or flat.
 ------------------------------------------------------------------------- */
 
-bool OverlapCalculator::separated_by_face_planes(const Vec3 &t)
+bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const Vec3 &t,
+                                       const std::vector<double> &x_out)
 {
-  const ConvexShape &a = *a_, &b = *b_;
-  const std::size_t nva = a.vertices.size(), nvb = vb_.size();
-  dist_b_in_a_.resize(a.faces.size() * nvb);
-  dist_a_in_b_.resize(b.faces.size() * nva);
-  masks_b_in_a_.resize(2 * a.faces.size() * b.mask_words);
-  masks_a_in_b_.resize(2 * b.faces.size() * a.mask_words);
-  reach_a_.resize(a.faces.size());
-  reach_b_.resize(b.faces.size());
-
-  for (int f : planes_a_) {
-    const auto range = tabulate(a.normals[f], a.offsets[f], vb_, &dist_b_in_a_[f * nvb],
-                                &masks_b_in_a_[2 * f * b.mask_words], b.mask_words);
-    if (range.first >= 0.0) return true;
-    reach_a_[f] = range.second;
+  x_ = &x;
+  const std::size_t nfy = y.faces.size();
+  ny_.resize(nfy);
+  dy_.resize(nfy);
+  order_.clear();
+  for (std::size_t g = 0; g < nfy; ++g) {
+    ny_[g] = r * y.normals[g];
+    dy_[g] = y.offsets[g] + ny_[g].dot(t);
+    if (x_out[g] > -x.circumradius) order_.emplace_back(x_out[g], (int) g);    // cuts x's bounding sphere
   }
-  for (int g : planes_b_) {
-    const auto range =
-        tabulate(nb_[g], db_[g], a.vertices, &dist_a_in_b_[g * nva], &masks_a_in_b_[2 * g * a.mask_words], a.mask_words);
-    if (range.first >= 0.0) return true;
-    reach_b_[g] = range.second;
-  }
+  std::sort(order_.begin(), order_.end(), [](const auto &p, const auto &q) { return p.first > q.first; });
 
-  faces_a_.clear();
-  faces_b_.clear();
-  for (int f : planes_a_)
-    if (reach_a_[f] >= 0.0 && (a.face_centres[f] - t).squaredNorm() <= std::pow(b.circumradius + a.face_radii[f], 2))
-      faces_a_.push_back(f);
-  for (int g : planes_b_)
-    if (reach_b_[g] > 0.0 && (rab_ * b.face_centres[g] + t).squaredNorm() <= std::pow(a.circumradius + b.face_radii[g], 2))
-      faces_b_.push_back(g);
-  return false;
+  const int nfx = (int) x.faces.size();
+  const std::vector<GraphVertex> *poly = &x.graph;
+  int spare = 0;
+  for (const auto &plane : order_) {
+    const Cut cut = clip(*poly, work_[spare], ny_[plane.second], dy_[plane.second], nfx + plane.second);
+    if (cut == Cut::EMPTY) return false;
+    if (cut == Cut::CLIPPED) {
+      poly = &work_[spare];
+      spare ^= 1;
+    }
+  }
+  integrate_faces(*poly);
+  return !clipped_.empty();
 }
 
 /* ----------------------------------------------------------------------
-   clip every face of one shape to the other shape's half-spaces;
-   dist[g * nvert + v]: snapped distance of own vertex v to the other's plane g.
-   A face lying in one of the other's planes is kept for A (of_a) and dropped
-   for B, so that a face shared by both boundaries is counted once.
+   keep the part of polytope src with n·x <= d in dst; the cut surface is a
+   new face labelled `label`. Vertices on the plane (snapped) are kept.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices,
-                                   const std::vector<int> &faces, const std::vector<Vec3> &own_normals,
-                                   const std::vector<double> &own_offsets, const std::vector<int> &planes,
-                                   const std::vector<Vec3> &other_normals,
-                                   const std::vector<double> &other_offsets,
-                                   const std::vector<double> &dist, const std::vector<std::uint64_t> &masks,
-                                   bool of_a)
+OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst,
+                                               const Vec3 &n, double d, int label)
 {
-  const std::size_t nvert = own_vertices.size();
-  const int words = own.mask_words;
-  for (int f : faces) {
-    const auto &loop = own.faces[f];
-    const std::uint64_t *face = &own.face_masks[f * words];
-    bool dropped = false;
-    cutting_.clear();
-    for (std::size_t p = 0; p < planes.size() && !dropped; ++p) {
-      const std::uint64_t *out = &masks[2 * planes[p] * words], *nonneg = out + words;
-      bool any_out = false, all_nonneg = true;
-      for (int w = 0; w < words; ++w) {
-        any_out = any_out || (out[w] & face[w]) != 0;
-        all_nonneg = all_nonneg && (nonneg[w] & face[w]) == face[w];
+  const int nsrc = (int) src.size();
+  dist_.resize(nsrc);
+  bool any_inside = false, any_outside = false;
+  for (int i = 0; i < nsrc; ++i) {
+    dist_[i] = snapped(n.dot(src[i].pos) - d, snap_);
+    any_inside = any_inside || dist_[i] < 0.0;
+    any_outside = any_outside || dist_[i] > 0.0;
+  }
+  if (!any_inside) return Cut::EMPTY;
+  if (!any_outside) return Cut::NONE;
+
+  remap_.resize(nsrc);
+  int kept = 0;
+  for (int i = 0; i < nsrc; ++i) remap_[i] = dist_[i] <= 0.0 ? kept++ : -1;
+  dst.resize(kept);
+  for (int i = 0; i < nsrc; ++i) {
+    if (remap_[i] < 0) continue;
+    const GraphVertex &u = src[i];
+    dst[remap_[i]] = u;
+    for (int k = 0; k < 3; ++k) {
+      const int w = u.nbr[k];
+      if (remap_[w] >= 0) {
+        dst[remap_[i]].nbr[k] = remap_[w];
+        continue;
       }
-      dropped = all_nonneg && (any_out || !of_a);
-      if (any_out) cutting_.push_back(planes[p]);
+      // a new vertex where the edge u-w leaves the half-space; its neighbours on the cut are linked below
+      const Vec3 pos = u.pos + (dist_[i] / (dist_[i] - dist_[w])) * (src[w].pos - u.pos);
+      dst[remap_[i]].nbr[k] = (int) dst.size();
+      dst.push_back({pos, {remap_[i], -1, -1}, {u.face[(k + 2) % 3], label, u.face[k]}});
     }
-    if (dropped) continue;
+  }
+  link_caps(dst, kept);
+  return Cut::CLIPPED;
+}
 
-    poly_.clear();
-    for (int v : loop) poly_.push_back(own_vertices[v]);
-    // the first cut of the original face reuses the tabulated distances
-    pdist_.clear();
-    if (!cutting_.empty())
-      for (int v : loop) pdist_.push_back(dist[cutting_[0] * nvert + v]);
-    for (std::size_t p = 0; p < cutting_.size() && poly_.size() >= 3; ++p)
-      clip_polygon(poly_, other_normals[cutting_[p]], other_offsets[cutting_[p]], p == 0);
-    if (poly_.size() < 3) continue;
+/* ----------------------------------------------------------------------
+   link each new vertex p (nbr[0]: its kept neighbour) to the next new vertex
+   q around the cut: walking face p.face[0] from p through kept vertices
+   reaches q, and that face closes with the cut edge q -> p
+------------------------------------------------------------------------- */
 
-    const Vec3 &n = own_normals[f];
-    double area2 = 0.0;
-    Vec3 centroid6 = Vec3::Zero();
-    const Vec3 &p0 = poly_[0];
-    for (std::size_t k = 1; k + 1 < poly_.size(); ++k) {
-      const double tri2 = n.dot((poly_[k] - p0).cross(poly_[k + 1] - p0));
-      area2 += tri2;
-      centroid6 += tri2 * (p0 + poly_[k] + poly_[k + 1]);
-    }
-    if (!(area2 > 0.0)) continue;
-    clipped_.push_back({f, of_a, 0.5 * area2, centroid6 / (3.0 * area2), n, own_offsets[f]});
+void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new) const
+{
+  const int n = (int) poly.size();
+  for (int p = first_new; p < n; ++p) {
+    int cur = p, next = poly[p].nbr[0], steps = 0;
+    do {
+      const int back = slot_of(poly[next], cur);
+      cur = next;
+      next = poly[cur].nbr[(back + 2) % 3];
+      if (++steps > n) throw std::logic_error("POLYHEDRON overlap kernel: inconsistent vertex graph");
+    } while (cur < first_new);
+    poly[p].nbr[1] = cur;
+    poly[cur].nbr[2] = p;
   }
 }
 
 /* ----------------------------------------------------------------------
-   Sutherland-Hodgman step: keep the part of a convex polygon with n·p <= d;
-   with have_distances, pdist_ already holds the vertices' snapped distances
+   area and centroid of every face loop of the clipped polytope into clipped_;
+   loops run counter-clockwise seen from outside, so areas use the exact plane normal
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d, bool have_distances)
+void OverlapCalculator::integrate_faces(const std::vector<GraphVertex> &poly)
 {
-  const std::size_t k = poly.size();
-  if (!have_distances) {
-    pdist_.resize(k);
-    for (std::size_t i = 0; i < k; ++i) pdist_[i] = snapped(n.dot(poly[i]) - d, snap_);
-  }
-  scratch_.clear();
-  for (std::size_t i = 0; i < k; ++i) {
-    const std::size_t j = (i + 1) % k;
-    const double si = pdist_[i], sj = pdist_[j];
-    if (si <= 0.0) scratch_.push_back(poly[i]);
-    if ((si < 0.0 && sj > 0.0) || (si > 0.0 && sj < 0.0))
-      scratch_.push_back(poly[i] + (si / (si - sj)) * (poly[j] - poly[i]));
-  }
-  poly.swap(scratch_);
+  const ConvexShape &x = *x_;
+  const int nfx = (int) x.faces.size(), n = (int) poly.size();
+  clipped_.clear();
+  walked_.assign(3 * n, 0);
+  for (int v = 0; v < n; ++v)
+    for (int s = 0; s < 3; ++s) {
+      if (walked_[3 * v + s]) continue;
+      const int label = poly[v].face[s];
+      const bool own = label < nfx;
+      const Vec3 &normal = own ? x.normals[label] : ny_[label - nfx];
+      const Vec3 &p0 = poly[v].pos;
+      double area2 = 0.0;
+      Vec3 centroid6 = Vec3::Zero();
+      int cur = v, slot = s, steps = 0;
+      do {
+        walked_[3 * cur + slot] = 1;
+        const int next = poly[cur].nbr[slot];
+        const Vec3 &p1 = poly[cur].pos, &p2 = poly[next].pos;
+        const double tri2 = normal.dot((p1 - p0).cross(p2 - p0));
+        area2 += tri2;
+        centroid6 += tri2 * (p0 + p1 + p2);
+        slot = (slot_of(poly[next], cur) + 2) % 3;
+        cur = next;
+        if (++steps > 3 * n) throw std::logic_error("POLYHEDRON overlap kernel: open face loop");
+      } while (cur != v || slot != s);
+      if (!(area2 > 0.0)) continue;
+      clipped_.push_back({own ? label : label - nfx, own, 0.5 * area2, centroid6 / (3.0 * area2), normal,
+                          own ? x.offsets[label] : dy_[label - nfx]});
+    }
 }
 
 /* ----------------------------------------------------------------------
    contact topology from the faces that carry the normal-projected area
 ------------------------------------------------------------------------- */
 
-Topology OverlapCalculator::classify(const ConvexShape &a, const ConvexShape &b, const Vec3 &normal,
+Topology OverlapCalculator::classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal,
                                      double area) const
 {
-  std::vector<int> faces_a, faces_b;
+  std::vector<int> faces_x, faces_y;
   for (const auto &c : clipped_)
     if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
-      (c.of_a ? faces_a : faces_b).push_back(c.face);
-  if (faces_a.empty() || faces_b.empty()) return Topology::OTHER;
-  return combine(feature_of(a, faces_a), feature_of(b, faces_b));
+      (c.own ? faces_x : faces_y).push_back(c.face);
+  if (faces_x.empty() || faces_y.empty()) return Topology::OTHER;
+  for (auto *faces : {&faces_x, &faces_y}) {    // a face may come back as more than one loop
+    std::sort(faces->begin(), faces->end());
+    faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+  }
+  return combine(feature_of(x, faces_x), feature_of(y, faces_y));
 }
 
 }    // namespace PolyGeom

@@ -6,18 +6,22 @@
    its translational and rotational gradients, centroid, contact depth,
    normal and contact topology.
 
-   Method: the boundary of A∩B is (faces of A clipped to B) ∪ (faces of B
-   clipped to A). Each clipped face f contributes its area A_f and centroid
-   c_f; with a reference point r inside the intersection
+   Method: A∩B is A clipped by the half-spaces of B, one plane at a time, on
+   a vertex graph of degree 3 (as in r3d, Powell & Abel 2015), with every face
+   labelled by the face of A or the plane of B it lies in. B's planes are
+   taken in order of how far A's centroid lies outside them, so the first cut
+   of a shallow contact leaves a small piece of A and most later planes only
+   test its few vertices. Each face f of A∩B contributes its area A_f and
+   centroid c_f; with a reference point r inside the intersection
        V         = 1/3 Σ_f A_f (d_f - n_f·r)       (d_f, n_f: exact face plane)
        dV/dx_A   = Σ_{f in A} A_f n_f              (outward normals)
        dV/dθ_A   = Σ_{f in A} A_f (c_f - x_A) × n_f
-   Work happens in A's body frame so A's planes are exact.
+   Work happens in A's body frame so A's planes and vertices are exact.
 
    Degeneracies: signed distances within SNAP_TOLERANCE of a plane count as
-   zero. A face lying in a plane of the other particle is kept for A and dropped
-   for B, so coplanar faces are counted once; particles whose face planes
-   separate them up to that tolerance (touching faces) have V = 0 exactly.
+   zero and such vertices are kept. A plane that has no vertex strictly inside
+   empties the intersection, so touching faces give V = 0 exactly; a face of A
+   lying in a plane of B is kept as A's, so flush faces are counted once.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_OVERLAP_H
@@ -28,7 +32,6 @@
 
 #include <Eigen/Geometry>
 
-#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -83,43 +86,39 @@ class OverlapCalculator {
   double volume(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb);
 
  private:
+  // A face of x∩y, where x is the shape being clipped and y the one whose planes clip it.
   struct ClippedFace {
     int face;          // face index in its own shape
-    bool of_a;         // face of A (else of B)
+    bool own;          // face of x (else a plane of y)
     double area;
-    Vec3 centroid;     // A frame
-    Vec3 normal;       // A frame
-    double offset;     // plane offset, A frame
+    Vec3 centroid;     // x frame
+    Vec3 normal;       // x frame
+    double offset;     // plane offset, x frame
   };
+  enum class Cut { NONE, CLIPPED, EMPTY };
 
-  bool select_planes(const Vec3 &t);
-  bool separated_by_face_planes(const Vec3 &t);
-  std::pair<double, double> tabulate(const Vec3 &n, double d, const std::vector<Vec3> &vertices, double *row,
-                                     std::uint64_t *out, int words) const;
-  void clip_faces(const ConvexShape &own, const std::vector<Vec3> &own_vertices, const std::vector<int> &faces,
-                  const std::vector<Vec3> &own_normals, const std::vector<double> &own_offsets,
-                  const std::vector<int> &planes, const std::vector<Vec3> &other_normals,
-                  const std::vector<double> &other_offsets, const std::vector<double> &dist,
-                  const std::vector<std::uint64_t> &masks, bool of_a);
-  void clip_polygon(std::vector<Vec3> &poly, const Vec3 &n, double d, bool have_distances);
-  Topology classify(const ConvexShape &a, const ConvexShape &b, const Vec3 &normal, double area) const;
+  bool sphere_outside_a_plane(const ConvexShape &own, const Vec3 &t, double other_radius,
+                              std::vector<double> &centre_out, int &facing) const;
+  double reach_past_plane(const ConvexShape &own, int facing, const std::vector<double> &centre_out, const Mat3 &r,
+                          const Vec3 &t, const ConvexShape &other) const;
+  bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const Vec3 &t,
+                      const std::vector<double> &x_out);
+  Cut clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst, const Vec3 &n, double d, int label);
+  void link_caps(std::vector<GraphVertex> &poly, int first_new) const;
+  void integrate_faces(const std::vector<GraphVertex> &poly);
+  Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area) const;
 
   double snap_ = 0.0;
-  Mat3 rab_;                        // B body frame -> A body frame
-  std::vector<int> planes_a_, planes_b_;    // planes that cut the other's bounding sphere
-  std::vector<int> faces_a_, faces_b_;      // faces that can bound the intersection
-  std::vector<int> cutting_;                // planes that cut the face being clipped
-  std::vector<Vec3> vb_;            // B's vertices, A frame
-  std::vector<Vec3> nb_;            // B's normals, A frame
-  std::vector<double> db_;          // B's offsets, A frame
-  std::vector<double> dist_b_in_a_, dist_a_in_b_;    // [plane * nvert + vert], snapped, candidate rows only
-  // per candidate plane two vertex bit sets: distance > 0, then distance >= 0
-  std::vector<std::uint64_t> masks_b_in_a_, masks_a_in_b_;
-  std::vector<double> reach_a_, reach_b_;    // largest distance of the other's vertices, per candidate plane
-  std::vector<Vec3> poly_, scratch_;
-  std::vector<double> pdist_;
+  std::vector<double> centre_out_a_, centre_out_b_;    // the other's centre outside each face plane
+  const ConvexShape *x_ = nullptr;  // the shape being clipped
+  std::vector<Vec3> ny_;            // y's normals, x frame
+  std::vector<double> dy_;          // y's offsets, x frame
+  std::vector<std::pair<double, int>> order_;    // (x's centre outside the plane, plane of y), clipping order
+  std::vector<GraphVertex> work_[2];             // the clipped polytope, alternating buffers
+  std::vector<double> dist_;
+  std::vector<int> remap_;
+  std::vector<unsigned char> walked_;            // [3 * vertex + slot]: face loop already integrated
   std::vector<ClippedFace> clipped_;
-  const ConvexShape *a_ = nullptr, *b_ = nullptr;
 };
 
 }    // namespace PolyGeom

@@ -269,6 +269,51 @@ namespace {
     return loop;
   }
 
+  /* A vertex v where k faces meet, with neighbours a_0..a_{k-1} counter-clockwise seen from
+     outside and face F_i between a_i and a_{i+1}, becomes the chain w_1..w_{k-2}:
+       w_j.nbr  = {j == 1 ? a_0 : w_{j-1},  a_j,  j == k-2 ? a_{k-1} : w_{j+1}}
+       w_j.face = {F_{j-1}, F_j, F_{k-1}}
+     so F_{k-1} runs along the zero-length edges and every face keeps its loop. */
+  std::vector<GraphVertex> degree_three_graph(const std::vector<Vec3> &vertices,
+                                              const std::vector<std::vector<int>> &faces)
+  {
+    // around[v][next] = {face, previous}: in a face's loop prev -> v -> next
+    std::vector<std::map<int, std::pair<int, int>>> around(vertices.size());
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const auto &loop = faces[f];
+      const std::size_t m = loop.size();
+      for (std::size_t k = 0; k < m; ++k) around[loop[k]][loop[(k + 1) % m]] = {(int) f, loop[(k + m - 1) % m]};
+    }
+    std::vector<GraphVertex> graph;
+    std::map<std::pair<int, int>, int> holder;    // (vertex, neighbour) -> graph vertex with that edge
+    std::vector<std::array<int, 3>> target;       // the original vertex behind each nbr entry, or -1
+    std::vector<int> origin;                      // the original vertex of each graph vertex
+    for (std::size_t v = 0; v < vertices.size(); ++v) {
+      std::vector<int> a, face;
+      for (int next = around[v].begin()->first; a.size() < around[v].size();) {
+        a.push_back(next);
+        face.push_back(around[v].at(next).first);
+        next = around[v].at(next).second;
+      }
+      const int k = (int) a.size(), base = (int) graph.size();
+      for (int j = 1; j <= k - 2; ++j) {
+        const int w = base + j - 1;
+        GraphVertex g{vertices[v], {j == 1 ? -1 : w - 1, -1, j == k - 2 ? -1 : w + 1},
+                      {face[j - 1], face[j], face[k - 1]}};
+        std::array<int, 3> to{j == 1 ? a[0] : -1, a[j], j == k - 2 ? a[k - 1] : -1};
+        for (int s = 0; s < 3; ++s)
+          if (to[s] >= 0) holder[{(int) v, to[s]}] = w;
+        graph.push_back(g);
+        target.push_back(to);
+        origin.push_back((int) v);
+      }
+    }
+    for (std::size_t w = 0; w < graph.size(); ++w)
+      for (int s = 0; s < 3; ++s)
+        if (target[w][s] >= 0) graph[w].nbr[s] = holder.at({target[w][s], origin[w]});
+    return graph;
+  }
+
 }    // namespace
 
 ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
@@ -317,12 +362,8 @@ ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
         fail(where, "face " + std::to_string(f) + " is not convex at vertex " +
                  std::to_string(loop[(k + 1) % loop.size()]));
     }
-    double radius = 0.0;
-    for (int v : loop) radius = std::max(radius, (vertices[v] - centre).norm());
     shape.normals.push_back(n);
     shape.offsets.push_back(n.dot(centre));
-    shape.face_centres.push_back(centre);
-    shape.face_radii.push_back(radius);
     shape.face_areas.push_back(0.5 * n2.norm());
   }
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -339,10 +380,7 @@ ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
 
   shape.vertices = vertices;
   shape.faces = faces;
-  shape.mask_words = (int) (vertices.size() + 63) / 64;
-  shape.face_masks.assign(faces.size() * shape.mask_words, 0);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int v : faces[f]) shape.face_masks[f * shape.mask_words + v / 64] |= std::uint64_t(1) << (v % 64);
+  shape.graph = degree_three_graph(vertices, faces);
   for (const auto &entry : directed)
     if (entry.first.first < entry.first.second)
       shape.edges.push_back({{entry.first.first, entry.first.second},

@@ -37,6 +37,15 @@ struct Edge {
   std::array<int, 2> face;      // the two faces meeting at the edge
 };
 
+// A vertex of the shape's surface graph in which every vertex has degree 3 (the form the
+// polytope clipper works on): a vertex where k > 3 faces meet becomes k - 2 coincident vertices
+// joined by edges of zero length.
+struct GraphVertex {
+  Vec3 pos;
+  std::array<int, 3> nbr;     // neighbours, counter-clockwise seen from outside
+  std::array<int, 3> face;    // face[i] lies between nbr[i] and nbr[(i + 1) % 3]
+};
+
 struct ConvexShape {
   std::string name;
   std::vector<Vec3> vertices;             // body frame, centroid at the origin
@@ -44,11 +53,8 @@ struct ConvexShape {
   std::vector<Vec3> normals;              // outward unit normal of each face
   std::vector<double> offsets;            // face plane: normals[f].dot(x) == offsets[f]
   std::vector<double> face_areas;
-  std::vector<Vec3> face_centres;         // mean of each face's vertices
-  std::vector<double> face_radii;         // bounding-sphere radius of each face about its centre
-  int mask_words = 0;                     // 64-bit words of a vertex bit set
-  std::vector<std::uint64_t> face_masks;  // [face * mask_words + w]: the face's vertices as bits
   std::vector<Edge> edges;
+  std::vector<GraphVertex> graph;         // degree-3 surface graph
   double volume = 0.0;
   double area = 0.0;
   double circumradius = 0.0;    // largest vertex distance from the centroid

@@ -139,7 +139,8 @@ TEST(PolyhedronOverlapHardCases, VertexOnFace)
   EXPECT_EQ(volume(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + reach, 0.1, 0.05), q)), 0.0);
   for (double h : {1e-4, 1e-2, 0.1}) {
     const Overlap o = overlap(cube, at(Vec3::Zero()), cube, at(Vec3(0.5 + reach - h, 0.1, 0.05), q));
-    EXPECT_NEAR(o.volume, SQ3 / 2 * h * h * h, 1e-12 * h * h * h);
+    // the depth h is known only to the rounding of the poses (~1e-15 absolute): relative error 3e-15 / h
+    EXPECT_NEAR(o.volume, SQ3 / 2 * h * h * h, 3e-15 / h * h * h * h);
     EXPECT_EQ(o.topology, Topology::VERTEX_FACE);
     EXPECT_NEAR(o.depth, h / 3, 1e-10 * h);
   }
