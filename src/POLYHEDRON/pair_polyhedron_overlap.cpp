@@ -30,6 +30,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <exception>
 
 using namespace LAMMPS_NS;
 using PolyGeom::Vec3;
@@ -77,6 +78,22 @@ PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 }
 
 /* ----------------------------------------------------------------------
+   overlap of atoms i and j from the kernel; its internal consistency
+   checks become an error naming the pair instead of a crash
+------------------------------------------------------------------------- */
+
+bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov,
+                                    unsigned want)
+{
+  try {
+    return calculator.compute(avec->shape(atom->type[i]), pose_i, avec->shape(atom->type[j]), pose(j), ov, want);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Pair polyhedron/overlap: atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
+  }
+  return false;
+}
+
+/* ----------------------------------------------------------------------
    bounding-sphere diameter D_i: the paper's length that scales rotations
 ------------------------------------------------------------------------- */
 
@@ -111,7 +128,7 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
       const Vec3 del = pose_i.x - Vec3(atom->x[j][0], atom->x[j][1], atom->x[j][2]);
       if (del.squaredNorm() >= cutsq[itype][jtype]) continue;
       const PolyGeom::ConvexShape &shape_j = avec->shape(jtype);
-      if (!calculator.compute(shape_i, pose_i, shape_j, pose(j), ov, want)) continue;
+      if (!overlap(i, pose_i, j, ov, want)) continue;
 
       const double vsum = shape_i.volume + shape_j.volume;
       const double reduced = ov.volume / vsum;
@@ -388,7 +405,7 @@ void PairPolyhedronOverlap::collect_contacts(std::vector<PolyhedronContact> &con
       const int j = jlist[jj] & NEIGHMASK;
       if (!force->newton_pair && j >= nlocal && tag[i] > tag[j]) continue;
       const PolyGeom::ConvexShape &shape_j = avec->shape(type[j]);
-      if (!calculator.compute(shape_i, pose_i, shape_j, pose(j), ov, PolyGeom::WANT_CONTACT)) continue;
+      if (!overlap(i, pose_i, j, ov, PolyGeom::WANT_CONTACT)) continue;
       contacts.push_back({i, j, tag[i], tag[j], ov.volume, ov.depth, ov.area,
                           {ov.normal.x(), ov.normal.y(), ov.normal.z()}, (int) ov.topology,
                           ov.volume / MIN(shape_i.volume, shape_j.volume)});

@@ -75,6 +75,7 @@ class PairPolyhedronOverlap : public Pair {
 
   void allocate();
   PolyGeom::Pose pose(int) const;
+  bool overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov, unsigned want);
   double diameter(int i) const;
   void grow_min_arrays();
 };

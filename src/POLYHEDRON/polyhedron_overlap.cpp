@@ -73,10 +73,12 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
   const Vec3 dx = pb.x - pa.x;
   if (dx.squaredNorm() >= rsum * rsum) return false;
 
+  // Each quantity is computed the same way whichever shape is called A (the transpose of
+  // ra^T rb is rb^T ra bit for bit), so swapping A and B gives bitwise the same answer.
   const Mat3 ra = pa.q.toRotationMatrix(), rb = pb.q.toRotationMatrix();
   const Mat3 rab = ra.transpose() * rb;        // B body frame -> A body frame
   const Vec3 ta = ra.transpose() * dx;         // B's centre, A frame
-  const Vec3 tb = -(rab.transpose() * ta);     // A's centre, B frame
+  const Vec3 tb = -(rb.transpose() * dx);      // A's centre, B frame
   snap_ = SNAP_TOLERANCE * rsum;
 
   // A plane with the other's bounding sphere outside, or the plane the other's centre lies
@@ -91,7 +93,8 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
 
   // clip the shape that reaches less far past the other's facing plane: the first cut then leaves
   // a small piece, and a vertex poking into a face is cut along its own, short edges
-  const bool clip_b = reach_b < reach_a;
+  const bool clip_b = reach_b < reach_a || (reach_b == reach_a && std::lexicographical_compare(
+                                                                      pb.x.data(), pb.x.data() + 3, pa.x.data(), pa.x.data() + 3));
   const ConvexShape &x = clip_b ? b : a, &y = clip_b ? a : b;
   const Vec3 t = clip_b ? tb : ta;
   if (!clip_by_planes(x, y, clip_b ? rab.transpose() : rab, t, clip_b ? centre_out_a_ : centre_out_b_)) return false;
@@ -218,6 +221,7 @@ bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &
   std::sort(order_.begin(), order_.end(), [](const auto &p, const auto &q) { return p.first > q.first; });
 
   const int nfx = (int) x.faces.size();
+  leaving_.assign(nfx + nfy, -1);
   const std::vector<GraphVertex> *poly = &x.graph;
   int spare = 0;
   for (const auto &plane : order_) {
@@ -277,24 +281,30 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
 
 /* ----------------------------------------------------------------------
    link each new vertex p (nbr[0]: its kept neighbour) to the next new vertex
-   q around the cut: walking face p.face[0] from p through kept vertices
-   reaches q, and that face closes with the cut edge q -> p
+   q around the cut: face p.face[0] runs from p through kept vertices to q,
+   where it leaves the half-space (so q.face[2] is the same face), and
+   closes with the cut edge q -> p. A convex face crosses the plane once
+   each way (distances are snapped far above rounding), so q is found by label.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new) const
+void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new)
 {
   const int n = (int) poly.size();
+  bool consistent = true;
   for (int p = first_new; p < n; ++p) {
-    int cur = p, next = poly[p].nbr[0], steps = 0;
-    do {
-      const int back = slot_of(poly[next], cur);
-      cur = next;
-      next = poly[cur].nbr[(back + 2) % 3];
-      if (++steps > n) throw std::logic_error("POLYHEDRON overlap kernel: inconsistent vertex graph");
-    } while (cur < first_new);
-    poly[p].nbr[1] = cur;
-    poly[cur].nbr[2] = p;
+    int &leaving = leaving_[poly[p].face[2]];
+    consistent = consistent && leaving < 0;
+    leaving = p;
   }
+  for (int p = first_new; p < n; ++p) {
+    const int q = leaving_[poly[p].face[0]];
+    consistent = consistent && q >= 0 && q != p;
+    if (!consistent) break;
+    poly[p].nbr[1] = q;
+    poly[q].nbr[2] = p;
+  }
+  for (int p = first_new; p < n; ++p) leaving_[poly[p].face[2]] = -1;
+  if (!consistent) throw std::logic_error("POLYHEDRON overlap kernel: a face crosses a cutting plane more than twice");
 }
 
 /* ----------------------------------------------------------------------

@@ -104,7 +104,7 @@ class OverlapCalculator {
   bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const Vec3 &t,
                       const std::vector<double> &x_out);
   Cut clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst, const Vec3 &n, double d, int label);
-  void link_caps(std::vector<GraphVertex> &poly, int first_new) const;
+  void link_caps(std::vector<GraphVertex> &poly, int first_new);
   void integrate_faces(const std::vector<GraphVertex> &poly);
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area) const;
 
@@ -117,6 +117,7 @@ class OverlapCalculator {
   std::vector<GraphVertex> work_[2];             // the clipped polytope, alternating buffers
   std::vector<double> dist_;
   std::vector<int> remap_;
+  std::vector<int> leaving_;                     // [face label]: new vertex where that face leaves the cut, or -1
   std::vector<unsigned char> walked_;            // [3 * vertex + slot]: face loop already integrated
   std::vector<ClippedFace> clipped_;
 };

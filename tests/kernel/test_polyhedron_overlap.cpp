@@ -353,6 +353,30 @@ TEST(PolyhedronOverlapGradients, CommonRigidMotionAndSwapInvariance)
   }
 }
 
+// Which particle of a pair LAMMPS calls i depends on the domain decomposition; the kernel
+// must not let that choice change a single bit.
+TEST(PolyhedronOverlapGradients, SwappingTheParticlesChangesNoBit)
+{
+  std::mt19937_64 rng(7);
+  int overlapping = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const ConvexShape &a = platonic(NAMES[i % 5]), &b = platonic(NAMES[(i / 5) % 5]);
+    const Pose pa = random_pose_near(rng, 3.0);
+    const Pose pb{pa.x + random_pose_near(rng, a.circumradius + b.circumradius).x, PolyTest::random_rotation(rng)};
+    const Overlap o = overlap(a, pa, b, pb), swapped = overlap(b, pb, a, pa);
+    overlapping += o.volume > 0.0;
+    EXPECT_EQ(swapped.volume, o.volume);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(swapped.grad_xA[k], -o.grad_xA[k]);
+      EXPECT_EQ(swapped.grad_rotA[k], o.grad_rotB[k]);
+      EXPECT_EQ(swapped.grad_rotB[k], o.grad_rotA[k]);
+      EXPECT_EQ(swapped.centroid[k], o.centroid[k]);
+    }
+    EXPECT_EQ(swapped.topology, o.topology);
+  }
+  EXPECT_GT(overlapping, 500);
+}
+
 TEST(PolyhedronOverlapContinuity, ScriptedPathsAcrossTopologyChanges)
 {
   // A tetrahedron sweeps past and rotates against a cube: vertex-face, edge-face, edge-edge and
