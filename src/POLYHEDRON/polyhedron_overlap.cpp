@@ -28,9 +28,6 @@ namespace {
 
   inline double snapped(double s, double tol) { return std::abs(s) <= tol ? 0.0 : s; }
 
-  // which slot of v's neighbours holds vertex w
-  inline int slot_of(const GraphVertex &v, int w) { return v.nbr[0] == w ? 0 : (v.nbr[1] == w ? 1 : 2); }
-
   enum class Feature { FACE, EDGE, VERTEX, COMPLEX };
 
   // Which feature of a shape a set of its faces surrounds.
@@ -246,18 +243,17 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
 {
   const int nsrc = (int) src.size();
   dist_.resize(nsrc);
-  bool any_inside = false, any_outside = false;
-  for (int i = 0; i < nsrc; ++i) {
-    dist_[i] = snapped(n.dot(src[i].pos) - d, snap_);
-    any_inside = any_inside || dist_[i] < 0.0;
-    any_outside = any_outside || dist_[i] > 0.0;
-  }
-  if (!any_inside) return Cut::EMPTY;
-  if (!any_outside) return Cut::NONE;
-
   remap_.resize(nsrc);
-  int kept = 0;
-  for (int i = 0; i < nsrc; ++i) remap_[i] = dist_[i] <= 0.0 ? kept++ : -1;
+  int kept = 0, inside = 0;
+  for (int i = 0; i < nsrc; ++i) {
+    const double s = snapped(n.dot(src[i].pos) - d, snap_);
+    dist_[i] = s;
+    inside += s < 0.0;
+    remap_[i] = s <= 0.0 ? kept : -1;
+    kept += s <= 0.0;
+  }
+  if (inside == 0) return Cut::EMPTY;
+  if (kept == nsrc) return Cut::NONE;
   dst.resize(kept);
   for (int i = 0; i < nsrc; ++i) {
     if (remap_[i] < 0) continue;
@@ -308,41 +304,41 @@ void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new)
 }
 
 /* ----------------------------------------------------------------------
-   area and centroid of every face loop of the clipped polytope into clipped_;
-   loops run counter-clockwise seen from outside, so areas use the exact plane normal
+   area and centroid of every face of the clipped polytope into clipped_.
+   Slot s of vertex v is the edge v -> nbr[s] of face face[s], counter-
+   clockwise seen from outside, so each face is the fan of its edges about
+   the first of its vertices met (any point of a convex face will do), with
+   areas along the exact plane normal; no face needs to be walked.
 ------------------------------------------------------------------------- */
 
 void OverlapCalculator::integrate_faces(const std::vector<GraphVertex> &poly)
 {
   const ConvexShape &x = *x_;
-  const int nfx = (int) x.faces.size(), n = (int) poly.size();
-  clipped_.clear();
-  walked_.assign(3 * n, 0);
-  for (int v = 0; v < n; ++v)
+  const int nfx = (int) x.faces.size(), nlabels = nfx + (int) ny_.size();
+  face_area2_.assign(nlabels, 0.0);
+  face_centroid6_.assign(nlabels, Vec3::Zero());
+  apex_.assign(nlabels, -1);
+  for (int v = 0; v < (int) poly.size(); ++v)
     for (int s = 0; s < 3; ++s) {
-      if (walked_[3 * v + s]) continue;
       const int label = poly[v].face[s];
-      const bool own = label < nfx;
-      const Vec3 &normal = own ? x.normals[label] : ny_[label - nfx];
-      const Vec3 &p0 = poly[v].pos;
-      double area2 = 0.0;
-      Vec3 centroid6 = Vec3::Zero();
-      int cur = v, slot = s, steps = 0;
-      do {
-        walked_[3 * cur + slot] = 1;
-        const int next = poly[cur].nbr[slot];
-        const Vec3 &p1 = poly[cur].pos, &p2 = poly[next].pos;
-        const double tri2 = normal.dot((p1 - p0).cross(p2 - p0));
-        area2 += tri2;
-        centroid6 += tri2 * (p0 + p1 + p2);
-        slot = (slot_of(poly[next], cur) + 2) % 3;
-        cur = next;
-        if (++steps > 3 * n) throw std::logic_error("POLYHEDRON overlap kernel: open face loop");
-      } while (cur != v || slot != s);
-      if (!(area2 > 0.0)) continue;
-      clipped_.push_back({own ? label : label - nfx, own, 0.5 * area2, centroid6 / (3.0 * area2), normal,
-                          own ? x.offsets[label] : dy_[label - nfx]});
+      if (apex_[label] < 0) {
+        apex_[label] = v;    // the edges from the apex add nothing
+        continue;
+      }
+      const Vec3 &normal = label < nfx ? x.normals[label] : ny_[label - nfx];
+      const Vec3 &p0 = poly[apex_[label]].pos, &p1 = poly[v].pos, &p2 = poly[poly[v].nbr[s]].pos;
+      const double tri2 = normal.dot((p1 - p0).cross(p2 - p0));
+      face_area2_[label] += tri2;
+      face_centroid6_[label] += tri2 * (p0 + p1 + p2);
     }
+  clipped_.clear();
+  for (int label = 0; label < nlabels; ++label) {
+    const double area2 = face_area2_[label];
+    if (!(area2 > 0.0)) continue;
+    const bool own = label < nfx;
+    clipped_.push_back({own ? label : label - nfx, own, 0.5 * area2, face_centroid6_[label] / (3.0 * area2),
+                        own ? x.normals[label] : ny_[label - nfx], own ? x.offsets[label] : dy_[label - nfx]});
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -357,10 +353,6 @@ Topology OverlapCalculator::classify(const ConvexShape &x, const ConvexShape &y,
     if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
       (c.own ? faces_x : faces_y).push_back(c.face);
   if (faces_x.empty() || faces_y.empty()) return Topology::OTHER;
-  for (auto *faces : {&faces_x, &faces_y}) {    // a face may come back as more than one loop
-    std::sort(faces->begin(), faces->end());
-    faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
-  }
   return combine(feature_of(x, faces_x), feature_of(y, faces_y));
 }
 

@@ -118,7 +118,9 @@ class OverlapCalculator {
   std::vector<double> dist_;
   std::vector<int> remap_;
   std::vector<int> leaving_;                     // [face label]: new vertex where that face leaves the cut, or -1
-  std::vector<unsigned char> walked_;            // [3 * vertex + slot]: face loop already integrated
+  std::vector<double> face_area2_;               // [face label]: twice the area of that face of the polytope
+  std::vector<Vec3> face_centroid6_;             // [face label]: 6 x its first area moment
+  std::vector<int> apex_;                        // [face label]: the vertex its fan starts from, or -1
   std::vector<ClippedFace> clipped_;
 };
 
