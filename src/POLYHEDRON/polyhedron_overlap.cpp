@@ -221,16 +221,34 @@ bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &
   leaving_.assign(nfx + nfy, -1);
   const std::vector<GraphVertex> *poly = &x.graph;
   int spare = 0;
+  // a sphere about the piece left by the first cut: later planes that it lies inside cannot cut
+  Vec3 centre = Vec3::Zero();
+  double radius = HUGE_VAL;
   for (const auto &plane : order_) {
-    const Cut cut = clip(*poly, work_[spare], ny_[plane.second], dy_[plane.second], nfx + plane.second);
+    const Vec3 &n = ny_[plane.second];
+    const double d = dy_[plane.second];
+    if (n.dot(centre) - d + radius <= 0.0) continue;
+    const Cut cut = clip(*poly, work_[spare], n, d, nfx + plane.second);
     if (cut == Cut::EMPTY) return false;
-    if (cut == Cut::CLIPPED) {
-      poly = &work_[spare];
-      spare ^= 1;
-    }
+    if (cut == Cut::NONE) continue;
+    poly = &work_[spare];
+    spare ^= 1;
+    if (radius == HUGE_VAL) bounding_sphere(*poly, centre, radius);
   }
   integrate_faces(*poly);
   return !clipped_.empty();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void OverlapCalculator::bounding_sphere(const std::vector<GraphVertex> &poly, Vec3 &centre, double &radius)
+{
+  centre = Vec3::Zero();
+  for (const auto &v : poly) centre += v.pos;
+  centre /= (double) poly.size();
+  double r2 = 0.0;
+  for (const auto &v : poly) r2 = std::max(r2, (v.pos - centre).squaredNorm());
+  radius = std::sqrt(r2);
 }
 
 /* ----------------------------------------------------------------------
