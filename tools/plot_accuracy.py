@@ -18,6 +18,8 @@ for topology in dict.fromkeys(r["topology"] for r in rows):
     line, = ax_err.loglog(v, [max(float(r["rel_error_volume"]), floor) for r in sel], "o-", ms=3, label=f"V, {topology}")
     ax_err.loglog(v, [max(float(r["rel_error_gradient"]), floor) for r in sel], "x--", ms=4, color=line.get_color(),
                   label=f"|grad V|, {topology}")
+    ax_err.loglog(v, [float(r["rel_pose_rounding"]) for r in sel], ":", lw=1, color=line.get_color(),
+                  label=f"rounding of the pose, {topology}")
     ax_time.semilogx(v, [float(r["ns_per_call"]) / 1000 for r in sel], "o-", ms=3, label=topology)
 ax_err.axhline(2.2e-16, color="gray", lw=0.5)
 ax_err.set_xlabel("overlap volume V / V_p")

@@ -212,7 +212,7 @@ bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &
   order_.clear();
   for (std::size_t g = 0; g < nfy; ++g) {
     ny_[g] = r * y.normals[g];
-    dy_[g] = y.offsets[g] + ny_[g].dot(t);
+    dy_[g] = -x_out[g];    // x's origin is its centre: from y's exact plane, fewer roundings than via ny_
     if (x_out[g] > -x.circumradius) order_.emplace_back(x_out[g], (int) g);    // cuts x's bounding sphere
   }
   std::sort(order_.begin(), order_.end(), [](const auto &p, const auto &q) { return p.first > q.first; });
