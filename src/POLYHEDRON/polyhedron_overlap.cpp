@@ -34,17 +34,17 @@ namespace {
   Feature feature_of(const ConvexShape &shape, const std::vector<int> &faces)
   {
     if (faces.size() == 1) return Feature::FACE;
-    std::vector<int> common = shape.faces[faces[0]];
-    std::sort(common.begin(), common.end());
-    for (std::size_t i = 1; i < faces.size(); ++i) {
-      std::vector<int> loop = shape.faces[faces[i]], kept;
-      std::sort(loop.begin(), loop.end());
-      std::set_intersection(common.begin(), common.end(), loop.begin(), loop.end(),
-                            std::back_inserter(kept));
-      common.swap(kept);
+    int common = 0;    // vertices shared by all the faces
+    for (int v : shape.faces[faces[0]]) {
+      bool in_all = true;
+      for (std::size_t i = 1; i < faces.size() && in_all; ++i) {
+        const auto &loop = shape.faces[faces[i]];
+        in_all = std::find(loop.begin(), loop.end(), v) != loop.end();
+      }
+      common += in_all;
     }
-    if (faces.size() == 2 && common.size() == 2) return Feature::EDGE;
-    if (faces.size() >= 3 && common.size() == 1) return Feature::VERTEX;
+    if (faces.size() == 2 && common == 2) return Feature::EDGE;
+    if (faces.size() >= 3 && common == 1) return Feature::VERTEX;
     return Feature::COMPLEX;
   }
 
@@ -364,14 +364,15 @@ void OverlapCalculator::integrate_faces(const std::vector<GraphVertex> &poly)
 ------------------------------------------------------------------------- */
 
 Topology OverlapCalculator::classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal,
-                                     double area) const
+                                     double area)
 {
-  std::vector<int> faces_x, faces_y;
+  faces_x_.clear();
+  faces_y_.clear();
   for (const auto &c : clipped_)
     if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
-      (c.own ? faces_x : faces_y).push_back(c.face);
-  if (faces_x.empty() || faces_y.empty()) return Topology::OTHER;
-  return combine(feature_of(x, faces_x), feature_of(y, faces_y));
+      (c.own ? faces_x_ : faces_y_).push_back(c.face);
+  if (faces_x_.empty() || faces_y_.empty()) return Topology::OTHER;
+  return combine(feature_of(x, faces_x_), feature_of(y, faces_y_));
 }
 
 }    // namespace PolyGeom

@@ -107,7 +107,7 @@ class OverlapCalculator {
   Cut clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst, const Vec3 &n, double d, int label);
   void link_caps(std::vector<GraphVertex> &poly, int first_new);
   void integrate_faces(const std::vector<GraphVertex> &poly);
-  Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area) const;
+  Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
   std::vector<double> centre_out_a_, centre_out_b_;    // the other's centre outside each face plane
@@ -123,6 +123,7 @@ class OverlapCalculator {
   std::vector<Vec3> face_centroid6_;             // [face label]: 6 x its first area moment
   std::vector<int> apex_;                        // [face label]: the vertex its fan starts from, or -1
   std::vector<ClippedFace> clipped_;
+  std::vector<int> faces_x_, faces_y_;           // faces carrying the contact, for its topology
 };
 
 }    // namespace PolyGeom
