@@ -85,8 +85,9 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
       sphere_outside_a_plane(b, tb, a.circumradius, centre_out_b_, facing_b))
     return false;
   const double reach_b = reach_past_plane(a, facing_a, centre_out_a_, rab, ta, b);
+  if (reach_b <= snap_) return false;
   const double reach_a = reach_past_plane(b, facing_b, centre_out_b_, rab.transpose(), tb, a);
-  if (reach_b <= snap_ || reach_a <= snap_) return false;
+  if (reach_a <= snap_) return false;
 
   // clip the shape that reaches less far past the other's facing plane: the first cut then leaves
   // a small piece, and a vertex poking into a face is cut along its own, short edges
