@@ -6,22 +6,29 @@
    its translational and rotational gradients, centroid, contact depth,
    normal and contact topology.
 
-   Method: A∩B is A clipped by the half-spaces of B, one plane at a time, on
-   a vertex graph of degree 3 (as in r3d, Powell & Abel 2015), with every face
-   labelled by the face of A or the plane of B it lies in. B's planes are
-   taken in order of how far A's centroid lies outside them, so the first cut
-   of a shallow contact leaves a small piece of A and most later planes only
-   test its few vertices. Each face f of A∩B contributes its area A_f and
-   centroid c_f; with a reference point r inside the intersection
+   Rejection first: bounding spheres; a face plane with the other's bounding
+   sphere outside; each shape's facing plane (the one the other's centre lies
+   farthest outside of) against the other's vertices.
+
+   Method: A∩B is one shape, x, clipped by the half-spaces of the other, y,
+   one plane at a time, on a vertex graph of degree 3 (as in r3d, Powell &
+   Abel 2015), with every face labelled by the face of x or the plane of y it
+   lies in. x is the shape that reaches less far past the other's facing
+   plane, so a vertex poking into a face is cut along its own short edges;
+   y's planes go in order of how far x's centroid lies outside them, so the
+   first cut of a shallow contact leaves a small piece and later planes only
+   test its few vertices (or miss its bounding sphere). Each face f of x∩y
+   contributes its area A_f and centroid c_f; with a point r inside
        V         = 1/3 Σ_f A_f (d_f - n_f·r)       (d_f, n_f: exact face plane)
-       dV/dx_A   = Σ_{f in A} A_f n_f              (outward normals)
-       dV/dθ_A   = Σ_{f in A} A_f (c_f - x_A) × n_f
-   Work happens in A's body frame so A's planes and vertices are exact.
+       dV/dx_x   = Σ_{f in x} A_f n_f              (outward normals)
+       dV/dθ_x   = Σ_{f in x} A_f (c_f - x_x) × n_f,  and for y with y's faces
+   Work happens in x's body frame, where its vertices are exact.
 
    Degeneracies: signed distances within SNAP_TOLERANCE of a plane count as
    zero and such vertices are kept. A plane that has no vertex strictly inside
-   empties the intersection, so touching faces give V = 0 exactly; a face of A
-   lying in a plane of B is kept as A's, so flush faces are counted once.
+   empties the intersection, so touching faces give V = 0 exactly; a face of x
+   lying in a plane of y is kept as x's (that plane cuts nothing), so flush
+   faces are counted once. Swapping A and B changes no bit of the answer.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_OVERLAP_H
