@@ -263,33 +263,38 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
   const int nsrc = (int) src.size();
   dist_.resize(nsrc);
   remap_.resize(nsrc);
+  double *dist = dist_.data();    // raw pointers: the stores into dst below cannot move them
+  int *remap = remap_.data();
   int kept = 0, inside = 0;
   for (int i = 0; i < nsrc; ++i) {
     const double s = snapped(n.dot(src[i].pos) - d, snap_);
-    dist_[i] = s;
+    dist[i] = s;
     inside += s < 0.0;
-    remap_[i] = s <= 0.0 ? kept : -1;
+    remap[i] = s <= 0.0 ? kept : -1;
     kept += s <= 0.0;
   }
   if (inside == 0) return Cut::EMPTY;
   if (kept == nsrc) return Cut::NONE;
   dst.resize(kept);
   for (int i = 0; i < nsrc; ++i) {
-    if (remap_[i] < 0) continue;
+    if (remap[i] < 0) continue;
     const GraphVertex &u = src[i];
-    dst[remap_[i]] = u;
+    GraphVertex &v = dst[remap[i]];
+    v = u;
     for (int k = 0; k < 3; ++k) {
       const int w = u.nbr[k];
-      if (remap_[w] >= 0) {
-        dst[remap_[i]].nbr[k] = remap_[w];
+      if (remap[w] >= 0) {
+        v.nbr[k] = remap[w];
         continue;
       }
       // a new vertex where the edge u-w leaves the half-space; its neighbours on the cut are linked below
-      const Vec3 pos = u.pos + (dist_[i] / (dist_[i] - dist_[w])) * (src[w].pos - u.pos);
-      dst[remap_[i]].nbr[k] = (int) dst.size();
-      dst.push_back({pos, {remap_[i], -1, -1}, {u.face[(k + 2) % 3], label, u.face[k]}});
+      const Vec3 pos = u.pos + (dist[i] / (dist[i] - dist[w])) * (src[w].pos - u.pos);
+      v.nbr[k] = kept + (int) fresh_.size();
+      fresh_.push_back({pos, {remap[i], -1, -1}, {u.face[(k + 2) % 3], label, u.face[k]}});
     }
   }
+  dst.insert(dst.end(), fresh_.begin(), fresh_.end());
+  fresh_.clear();
   link_caps(dst, kept);
   return Cut::CLIPPED;
 }

@@ -125,6 +125,7 @@ class OverlapCalculator {
   std::vector<GraphVertex> work_[2];             // the clipped polytope, alternating buffers
   std::vector<double> dist_;
   std::vector<int> remap_;
+  std::vector<GraphVertex> fresh_;               // the new vertices of a cut, before they join the polytope
   std::vector<int> leaving_;                     // [face label]: new vertex where that face leaves the cut, or -1
   std::vector<double> face_area2_;               // [face label]: twice the area of that face of the polytope
   std::vector<Vec3> face_centroid6_;             // [face label]: 6 x its first area moment
