@@ -95,7 +95,7 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
                                                                       pb.x.data(), pb.x.data() + 3, pa.x.data(), pa.x.data() + 3));
   const ConvexShape &x = clip_b ? b : a, &y = clip_b ? a : b;
   const Vec3 t = clip_b ? tb : ta;
-  if (!clip_by_planes(x, y, clip_b ? rab.transpose() : rab, t, clip_b ? centre_out_a_ : centre_out_b_)) return false;
+  if (!clip_by_planes(x, y, clip_b ? rab.transpose() : rab, clip_b ? centre_out_a_ : centre_out_b_)) return false;
 
   // A reference point inside the intersection keeps the pyramid heights small and accurate.
   double total_area = 0.0;
@@ -197,13 +197,14 @@ double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, c
 }
 
 /* ----------------------------------------------------------------------
-   x ∩ y as x clipped by y's planes (r: y's frame -> x's frame, t: y's
-   centre in x's frame, x_out: x's centre outside each plane of y), taking
+   x ∩ y as x clipped by y's planes (r: y's frame -> x's frame, x_out: x's
+   centre outside each plane of y, which is also the plane's offset in x's
+   frame, negated, since x's frame is centred on its centroid), taking
    the planes that x's centre lies farthest outside first; the faces of the
    result go to clipped_. False when the intersection is empty or flat.
 ------------------------------------------------------------------------- */
 
-bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const Vec3 &t,
+bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r,
                                        const std::vector<double> &x_out)
 {
   x_ = &x;
@@ -213,7 +214,7 @@ bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &
   order_.clear();
   for (std::size_t g = 0; g < nfy; ++g) {
     ny_[g] = r * y.normals[g];
-    dy_[g] = -x_out[g];    // x's origin is its centre: from y's exact plane, fewer roundings than via ny_
+    dy_[g] = -x_out[g];    // from y's exact plane: fewer roundings than ny_·t
     if (x_out[g] > -x.circumradius) order_.emplace_back(x_out[g], (int) g);    // cuts x's bounding sphere
   }
   std::sort(order_.begin(), order_.end(), [](const auto &p, const auto &q) { return p.first > q.first; });
@@ -263,7 +264,7 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
   const int nsrc = (int) src.size();
   dist_.resize(nsrc);
   remap_.resize(nsrc);
-  double *dist = dist_.data();    // raw pointers: the stores into dst below cannot move them
+  double *dist = dist_.data();    // raw pointers, not reloaded after every store into dst
   int *remap = remap_.data();
   int kept = 0, inside = 0;
   for (int i = 0; i < nsrc; ++i) {

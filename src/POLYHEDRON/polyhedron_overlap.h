@@ -108,8 +108,7 @@ class OverlapCalculator {
                               std::vector<double> &centre_out, int &facing) const;
   double reach_past_plane(const ConvexShape &own, int facing, const std::vector<double> &centre_out, const Mat3 &r,
                           const Vec3 &t, const ConvexShape &other) const;
-  bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const Vec3 &t,
-                      const std::vector<double> &x_out);
+  bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const std::vector<double> &x_out);
   static void bounding_sphere(const std::vector<GraphVertex> &poly, Vec3 &centre, double &radius);
   Cut clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst, const Vec3 &n, double d, int label);
   void link_caps(std::vector<GraphVertex> &poly, int first_new);
