@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -142,6 +143,50 @@ TEST(PolyhedronShape, RandomHullsAreValidAndMatchQhullVolume)
     Pose p;
     EXPECT_NEAR(PolyTest::oracle_volume(s, p, s, p), s.volume, 1e-12);
   }
+}
+
+namespace {
+
+// The clipper's degree-3 graph: symmetric links, each face traversed consistently from both ends
+// of an edge, sum(deg - 2) vertices, and fans about each face's vertices reproduce area x normal.
+void expect_consistent_graph(const ConvexShape &s)
+{
+  const auto &g = s.graph;
+  int expected = 0;
+  for (std::size_t v = 0; v < s.vertices.size(); ++v) {
+    int degree = 0;
+    for (const auto &loop : s.faces) degree += (int) std::count(loop.begin(), loop.end(), (int) v);
+    expected += degree - 2;
+  }
+  ASSERT_EQ((int) g.size(), expected) << s.name;
+  std::vector<Vec3> area2(s.faces.size(), Vec3::Zero());
+  std::vector<int> apex(s.faces.size(), -1);
+  for (int v = 0; v < (int) g.size(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      const int w = g[v].nbr[k];
+      ASSERT_GE(w, 0) << s.name;
+      ASSERT_LT(w, (int) g.size()) << s.name;
+      const auto &back = g[w].nbr;
+      const int j = (int) (std::find(back.begin(), back.end(), v) - back.begin());
+      ASSERT_LT(j, 3) << s.name << ": vertex " << v << " is not a neighbour of its neighbour " << w;
+      EXPECT_EQ(g[w].face[(j + 2) % 3], g[v].face[k]) << s.name << ": face of edge " << v << "->" << w;
+      EXPECT_NE(g[v].face[k], g[v].face[(k + 1) % 3]) << s.name;
+      const int f = g[v].face[k];
+      if (apex[f] < 0) apex[f] = v;
+      area2[f] += (g[v].pos - g[apex[f]].pos).cross(g[w].pos - g[apex[f]].pos);
+    }
+  for (std::size_t f = 0; f < s.faces.size(); ++f)
+    EXPECT_NEAR((0.5 * area2[f] - s.face_areas[f] * s.normals[f]).norm(), 0.0, 1e-12) << s.name << " face " << f;
+}
+
+}    // namespace
+
+TEST(PolyhedronShape, DegreeThreeGraphIsConsistent)
+{
+  for (const ConvexShape &s : PolyTest::platonic_solids()) expect_consistent_graph(s);
+  EXPECT_EQ(PolyTest::platonic("icosahedron").graph.size(), 36u);    // 12 vertices of degree 5
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 20; ++i) expect_consistent_graph(PolyTest::random_hull(rng, 8 + 3 * i, "hull"));
 }
 
 TEST(PolyhedronShape, ObjExportListsEveryVertexAndFace)
