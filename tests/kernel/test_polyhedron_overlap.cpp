@@ -306,6 +306,37 @@ TEST(PolyhedronOverlapOracle, RandomConvexHulls)
   }
 }
 
+// Lattice-like scenes: right-angle and 45-degree orientations on a grid of centre offsets put
+// faces in common planes, edges on common lines and vertices on faces, edges and vertices,
+// exactly or within 1e-13; every cut then runs through vertices of the other shape.
+TEST(PolyhedronOverlapOracle, DegenerateGridScenes)
+{
+  std::vector<Quat> turns{Quat::Identity(), axis_angle(M_PI / 2, Vec3::UnitX()), axis_angle(M_PI / 2, Vec3::UnitY()),
+                          axis_angle(M_PI, Vec3::UnitZ()), axis_angle(M_PI / 4, Vec3::UnitZ()),
+                          corner_towards_minus_x()};
+  std::mt19937_64 rng(31);
+  std::uniform_int_distribution<int> grid(-4, 4);
+  std::uniform_real_distribution<double> jitter(-1e-13, 1e-13);
+  OverlapCalculator calc;
+  int overlapping = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const ConvexShape &a = platonic(NAMES[i % 5]), &b = platonic(NAMES[(i / 5) % 5]);
+    const double step = i % 3 == 0 ? 0.25 : (i % 3 == 1 ? 0.125 : 1.0 / 3.0);
+    const Pose pa{Vec3::Zero(), turns[rng() % turns.size()]};
+    Pose pb{step * Vec3(grid(rng), grid(rng), grid(rng)), turns[rng() % turns.size()]};
+    if (i % 2) pb.x += Vec3(jitter(rng), jitter(rng), jitter(rng));
+    Overlap o;
+    ASSERT_NO_THROW(calc.compute(a, pa, b, pb, o)) << a.name << "-" << b.name << " scene " << i;
+    ASSERT_GE(o.volume, 0.0);
+    overlapping += o.volume > 0.0;
+    if (i % 3 == 0) {
+      const double oracle = PolyTest::oracle_volume(a, pa, b, pb);
+      EXPECT_NEAR(o.volume, oracle, 1e-10 * std::min(a.volume, b.volume)) << a.name << "-" << b.name << " scene " << i;
+    }
+  }
+  EXPECT_GT(overlapping, 1000);
+}
+
 /* ---------------- gradients and invariances ---------------- */
 
 TEST(PolyhedronOverlapGradients, FiniteDifferencesForRandomPoses)
