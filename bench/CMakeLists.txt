@@ -5,7 +5,7 @@ target_link_libraries(bench_overlap PRIVATE polyhedron_kernel benchmark::benchma
 target_compile_definitions(bench_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
 
 add_executable(bench_pair bench_pair.cpp)
-target_link_libraries(bench_pair PRIVATE lammps benchmark::benchmark)
+target_link_libraries(bench_pair PRIVATE lammps Eigen3::Eigen benchmark::benchmark)
 target_include_directories(bench_pair PRIVATE ${POLYHEDRON_DIR})
 target_compile_definitions(bench_pair PRIVATE POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

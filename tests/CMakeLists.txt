@@ -12,8 +12,9 @@ gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
 
 # Style tests: a real LAMMPS library instance per test.
 add_executable(test_polyhedron_styles lammps/test_main.cpp lammps/test_atom_style_polyhedron.cpp
-  lammps/test_pair_polyhedron_overlap.cpp lammps/test_fix_jam.cpp)
-target_link_libraries(test_polyhedron_styles PRIVATE lammps GTest::gtest GTest::gmock)
+  lammps/test_core_orientation.cpp lammps/test_pair_polyhedron_overlap.cpp lammps/test_fix_jam.cpp
+  lammps/test_torque_harness.cpp)
+target_link_libraries(test_polyhedron_styles PRIVATE lammps Eigen3::Eigen GTest::gtest GTest::gmock)
 target_include_directories(test_polyhedron_styles PRIVATE ${POLYHEDRON_DIR})
 target_compile_definitions(test_polyhedron_styles PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials"
   POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -36,3 +37,40 @@ add_test(NAME PairPolyhedronOverlap.RankInvariance
 # Structure analysis tool (g(r), F(r), nematic S) on packings with known answers.
 add_test(NAME StructureTool.KnownPackings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_structure.py ${CMAKE_SOURCE_DIR})
+
+# LAMMPS's own force-style test program (from the LAMMPS tree, built against Debian's GoogleTest and
+# libyaml instead of the copies the tree would download) on pair_style polyhedron/overlap: energies,
+# forces and stress for newton on/off, a fix nve run, restart, data file and nofdotr.
+find_path(YAML_INCLUDE_DIR yaml.h REQUIRED)
+find_library(YAML_LIBRARY yaml REQUIRED)
+set(FORCE_STYLES ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+add_executable(test_pair_style ${FORCE_STYLES}/test_pair_style.cpp ${FORCE_STYLES}/yaml_writer.cpp
+  ${FORCE_STYLES}/error_stats.cpp ${FORCE_STYLES}/test_config_reader.cpp ${FORCE_STYLES}/test_main.cpp)
+target_compile_definitions(test_pair_style PRIVATE TEST_INPUT_FOLDER=${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
+target_include_directories(test_pair_style PRIVATE ${FORCE_STYLES} ${YAML_INCLUDE_DIR})
+target_link_libraries(test_pair_style PRIVATE lammps GTest::gmock GTest::gtest ${YAML_LIBRARY})
+set(HARNESS_DIR ${CMAKE_CURRENT_BINARY_DIR}/force_styles)
+file(MAKE_DIRECTORY ${HARNESS_DIR})
+add_test(NAME LammpsForceStyleHarness.PairPolyhedronOverlap
+  COMMAND test_pair_style ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/pair-polyhedron_overlap.yaml
+  WORKING_DIRECTORY ${HARNESS_DIR})
+
+# LAMMPS's Python module from the tree, on the shared library, with Debian's python3 and numpy.
+if(BUILD_SHARED_LIBS)
+  add_test(NAME Python.TwoParticleScene
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_two_particles.py ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Python.TwoParticleScene PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${LAMMPS_SOURCE_DIR}/python;LD_LIBRARY_PATH=$<TARGET_FILE_DIR:lammps>;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The other route: POLYHEDRON installed as a package into a second, plain copy of the LAMMPS tree
+# and built there with -D PKG_POLYHEDRON=on (a whole LAMMPS build: minutes the first time, then
+# ccache's). It runs alone so that it has both cores.
+add_test(NAME PackageRoute.PkgPolyhedronOn
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_route.sh ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package_route)
+set_tests_properties(PackageRoute.PkgPolyhedronOn PROPERTIES RUN_SERIAL TRUE TIMEOUT 3600)
+
+# fix jam killed with SIGKILL at three points and resumed: the same CSV and JSON, byte for byte.
+add_test(NAME FixJam.ResumeAfterKill9
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/kill_resume.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/lammps
+          ${CMAKE_SOURCE_DIR}/potentials ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)

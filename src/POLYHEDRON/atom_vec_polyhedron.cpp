@@ -11,46 +11,44 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
-#include "memory.h"
 #include "update.h"
 #include "utils.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 using namespace LAMMPS_NS;
 
-// per-atom field name; "quat" and "quatw" are taken by core LAMMPS consumers
-static const char QUAT_FIELD[] = "pquat";
-static const char *const QUAT_PROPERTIES[] = {"pquatw", "pquati", "pquatj", "pquatk"};
+/* ----------------------------------------------------------------------
+   the orientation (w,i,j,k), body to space frame, is core LAMMPS's per-atom
+   quat, so set quat/random, displace_atoms rotate, fix move, compute
+   property/atom quatw ... and extract_atom("quat") all see it
+------------------------------------------------------------------------- */
 
-/* ---------------------------------------------------------------------- */
-
-AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp), quat(nullptr)
+AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp)
 {
   molecular = Atom::ATOMIC;
   mass_type = PER_TYPE;
-  atom->torque_flag = 1;
-
-  atom->add_peratom(QUAT_FIELD, &quat, Atom::DOUBLE, 4);
+  atom->torque_flag = atom->quat_flag = 1;
 
   // orientation reaches ghosts every step; torque comes back from them
-  fields_grow = (char *) "torque pquat";
-  fields_copy = (char *) "pquat";
-  fields_comm = (char *) "pquat";
-  fields_comm_vel = (char *) "pquat";
-  fields_reverse = (char *) "torque";
-  fields_border = (char *) "pquat";
-  fields_border_vel = (char *) "pquat";
-  fields_exchange = (char *) "pquat";
-  fields_restart = (char *) "pquat";
-  fields_create = (char *) "pquat";
-  fields_data_atom = (char *) "id type x pquat";
-  fields_data_vel = (char *) "id v";
+  fields_grow = {"torque", "quat"};
+  fields_copy = {"quat"};
+  fields_comm = {"quat"};
+  fields_comm_vel = {"quat"};
+  fields_reverse = {"torque"};
+  fields_border = {"quat"};
+  fields_border_vel = {"quat"};
+  fields_exchange = {"quat"};
+  fields_restart = {"quat"};
+  fields_create = {"quat"};
+  fields_data_atom = {"id", "type", "x", "quat"};
+  fields_data_vel = {"id", "v"};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -62,22 +60,9 @@ AtomVecPolyhedron *AtomVecPolyhedron::require(LAMMPS *lmp, const std::string &wh
   return avec;
 }
 
-/* ----------------------------------------------------------------------
-   Atom keeps our field's address in its peratom list; a later atom_style
-   command would otherwise find this stale entry first
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
-AtomVecPolyhedron::~AtomVecPolyhedron()
-{
-  memory->destroy(quat);
-  for (int i = 0; i < atom->nperatom; i++) {
-    if (atom->peratom[i].address != (void *) &quat) continue;
-    delete[] atom->peratom[i].name;
-    for (int j = i + 1; j < atom->nperatom; j++) atom->peratom[j - 1] = atom->peratom[j];
-    atom->nperatom--;
-    break;
-  }
-}
+AtomVecPolyhedron::~AtomVecPolyhedron() = default;
 
 /* ----------------------------------------------------------------------
    atom_style polyhedron library.poly shape1 [shape2 ...]: shape i for type i;
@@ -96,22 +81,19 @@ void AtomVecPolyhedron::process_args(int narg, char **arg)
 
 void AtomVecPolyhedron::load_shapes(const std::string &library, const std::vector<std::string> &names)
 {
-  const std::string path = utils::get_potential_file_path(library);
-  if (path.empty()) error->all(FLERR, "atom_style polyhedron: cannot open shape file {}", library);
-  const std::string units = utils::get_potential_units(path, "polyhedron shape");
+  std::string units;
+  std::istringstream in(read_on_rank0(library, "shape file", &units));
   if (!units.empty() && units != update->unit_style)
     error->all(FLERR, "atom_style polyhedron: shape file {} is for units {}, but units are {}", library, units,
                update->unit_style);
 
   std::vector<PolyGeom::ConvexShape> library_shapes;
   try {
-    std::ifstream in(path);
     library_shapes = PolyGeom::read_shape_library(in, library);
     for (const auto &name : names) {
       if (utils::strmatch(name, "\\.off$")) {
-        std::ifstream off(utils::get_potential_file_path(name));
-        if (!off) error->all(FLERR, "atom_style polyhedron: cannot open OFF file {}", name);
-        const std::string base = utils::path_basename(name);
+        std::istringstream off(read_on_rank0(name, "OFF file"));
+        const std::string base = platform::path_basename(name);
         shapes.push_back(PolyGeom::read_off(off, name, base.substr(0, base.size() - 4)));
         continue;
       }
@@ -137,11 +119,51 @@ void AtomVecPolyhedron::load_shapes(const std::string &library, const std::vecto
   }
 }
 
+/* ----------------------------------------------------------------------
+   whole file as text, found as LAMMPS finds potential files (the name, then
+   $LAMMPS_POTENTIALS): rank 0 reads it and every rank gets a copy, so all
+   ranks parse the same text and fail, if they fail, together; units from
+   the file's UNITS: tag when asked for
+------------------------------------------------------------------------- */
+
+static void broadcast(std::string &text, MPI_Comm world)
+{
+  long size = (long) text.size();
+  MPI_Bcast(&size, 1, MPI_LONG, 0, world);
+  text.resize(size);
+  MPI_Bcast(text.data(), (int) size, MPI_CHAR, 0, world);
+}
+
+std::string AtomVecPolyhedron::read_on_rank0(const std::string &name, const char *what, std::string *units)
+{
+  std::string text, path;
+  int readable = 0;
+  if (comm->me == 0) {
+    path = utils::get_potential_file_path(name);
+    std::ifstream in(path, std::ios::binary);
+    if (!path.empty() && in) {
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      text = buffer.str();
+      readable = 1;
+      if (units) *units = utils::get_potential_units(path, "polyhedron shape");
+    }
+  }
+  MPI_Bcast(&readable, 1, MPI_INT, 0, world);
+  if (!readable)
+    error->all(FLERR, "atom_style polyhedron: cannot open {} {} (looked in the working folder and in $LAMMPS_POTENTIALS)",
+               what, name);
+  broadcast(text, world);
+  if (units) broadcast(*units, world);
+  return text;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void AtomVecPolyhedron::init()
 {
   AtomVec::init();
+  if (domain->dimension != 3) error->all(FLERR, "atom_style polyhedron requires a 3d simulation (dimension 3)");
   check_shape_count();
 }
 
@@ -172,8 +194,9 @@ void AtomVecPolyhedron::grow(int n)
 
 void AtomVecPolyhedron::create_atom_post(int ilocal)
 {
-  quat[ilocal][0] = 1.0;
-  quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
+  double *q = atom->quat[ilocal];
+  q[0] = 1.0;
+  q[1] = q[2] = q[3] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -183,13 +206,20 @@ void AtomVecPolyhedron::data_atom_post(int ilocal)
   check_quaternion(ilocal, "Atoms section of data file");
 }
 
+/* ---------------------------------------------------------------------- */
+
+void AtomVecPolyhedron::unpack_restart_init(int ilocal)
+{
+  check_quaternion(ilocal, "restart file");
+}
+
 /* ----------------------------------------------------------------------
    normalize, rejecting zero or non-finite quaternions
 ------------------------------------------------------------------------- */
 
 void AtomVecPolyhedron::check_quaternion(int i, const char *where)
 {
-  double *q = quat[i];
+  double *q = atom->quat[i];
   double largest = 0.0;
   for (int k = 0; k < 4; k++) largest = std::max(largest, std::abs(q[k]));
   double norm = 0.0;
@@ -203,24 +233,4 @@ void AtomVecPolyhedron::check_quaternion(int i, const char *where)
   // already unit quaternions stay bit for bit, so write_data/read_data round trips are exact
   if (std::abs(norm - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
     for (int k = 0; k < 4; k++) q[k] /= norm;
-}
-
-/* ----------------------------------------------------------------------
-   compute property/atom names pquatw pquati pquatj pquatk
-------------------------------------------------------------------------- */
-
-int AtomVecPolyhedron::property_atom(char *name)
-{
-  for (int k = 0; k < 4; k++)
-    if (strcmp(name, QUAT_PROPERTIES[k]) == 0) return k;
-  return -1;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void AtomVecPolyhedron::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
-{
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) buf[n] = (mask[i] & groupbit) ? quat[i][index] : 0.0;
 }

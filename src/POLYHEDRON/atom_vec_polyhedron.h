@@ -34,8 +34,7 @@ class AtomVecPolyhedron : public AtomVec {
 
   void create_atom_post(int) override;
   void data_atom_post(int) override;
-  int property_atom(char *) override;
-  void pack_property_atom(int, double *, int, int) override;
+  void unpack_restart_init(int) override;
 
   // the atom style, or an error saying that `who` needs it
   static AtomVecPolyhedron *require(class LAMMPS *, const std::string &who);
@@ -43,12 +42,12 @@ class AtomVecPolyhedron : public AtomVec {
   // rigid shape of atom type t (1-based), body frame, centroid at the origin
   const PolyGeom::ConvexShape &shape(int t) const { return shapes[t - 1]; }
   int nshapes() const { return (int) shapes.size(); }
-  double **quat;    // orientation (w,i,j,k), body to space frame
 
  private:
   std::vector<PolyGeom::ConvexShape> shapes;
 
   void load_shapes(const std::string &library, const std::vector<std::string> &names);
+  std::string read_on_rank0(const std::string &name, const char *what, std::string *units = nullptr);
   void check_quaternion(int, const char *);
   void check_shape_count();
 };

@@ -26,9 +26,11 @@ static constexpr int RECORD_DOUBLES = 13;
 ------------------------------------------------------------------------- */
 
 FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), etol(1.0e-12), maxiter(100000), maxeval(1000000), file("jam")
+    Fix(lmp, narg, arg), etol(1.0e-12), maxiter(100000), maxeval(1000000), file("jam"), restart_every(0),
+    strained(false)
 {
   restart_global = 1;
+  if (igroup != 0) error->all(FLERR, "Fix jam: the protocol strains the whole box, so its group must be all, not {}", arg[1]);
   PolyGeom::JamParameters par;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 2 > narg) error->all(FLERR, "Fix jam: keyword {} needs a value", arg[iarg]);
@@ -50,19 +52,37 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
     else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
     else if (strcmp(key, "file") == 0) file = value;
-    else error->all(FLERR, "Fix jam: unknown keyword {}", key);
+    else if (strcmp(key, "restart") == 0) {
+      if (iarg + 3 > narg) error->all(FLERR, "Fix jam: keyword restart needs N and a file name");
+      restart_every = (int) positive("restart N");
+      restart_file = arg[iarg + 2];
+      iarg++;
+    } else error->all(FLERR, "Fix jam: unknown keyword {}", key);
   }
   if (par.floor >= par.target) error->all(FLERR, "Fix jam: floor energy must be below the target energy");
   protocol = PolyGeom::JamProtocol(par);
 }
 
 /* ----------------------------------------------------------------------
-   protocol state, then the history, as one block of doubles
+   parameters, whether the pending strain is applied, protocol state, then
+   the history, as one block of doubles
 ------------------------------------------------------------------------- */
+
+static const char *const PARAMETER_NAMES[] = {"target", "strain", "gamma", "floor", "maxsteps", "etol", "maxiter",
+                                              "maxeval"};
+static constexpr int NPARAMETERS = 8;
+
+static std::vector<double> parameter_list(const PolyGeom::JamParameters &par, double etol, int maxiter, int maxeval)
+{
+  return {par.target, par.strain, par.gamma, par.floor, (double) par.max_steps, etol, (double) maxiter, (double) maxeval};
+}
 
 void FixJam::write_restart(FILE *fp)
 {
-  std::vector<double> list = protocol.state();
+  std::vector<double> list = parameter_list(protocol.parameters(), etol, maxiter, maxeval);
+  list.push_back(strained ? 1.0 : 0.0);
+  const std::vector<double> state = protocol.state();
+  list.insert(list.end(), state.begin(), state.end());
   list.push_back((double) history.size());
   for (const auto &r : history) {
     const double row[RECORD_DOUBLES] = {(double) r.stage, (double) r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1],
@@ -76,11 +96,22 @@ void FixJam::write_restart(FILE *fp)
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   a resumed protocol must go on with the parameters it started with
+------------------------------------------------------------------------- */
 
 void FixJam::restart(char *buf)
 {
   const double *list = (const double *) buf;
+  const std::vector<double> now = parameter_list(protocol.parameters(), etol, maxiter, maxeval);
+  for (int k = 0; k < NPARAMETERS; k++)
+    if (list[k] != now[k])
+      error->all(FLERR,
+                 "Fix jam {}: the restart file's protocol has {} {:.17g}, this fix command {:.17g}; "
+                 "resume with the parameters the run started with",
+                 id, PARAMETER_NAMES[k], list[k], now[k]);
+  strained = list[NPARAMETERS] != 0.0;
+  list += NPARAMETERS + 1;
   const std::size_t nstate = protocol.state().size();
   protocol.restore(std::vector<double>(list, list + nstate));
   const int nrecords = (int) list[nstate];
@@ -90,6 +121,16 @@ void FixJam::restart(char *buf)
     history.push_back({(int) row[0], (int) row[1], row[2], row[3], row[4],
                        {row[5], row[6], row[7], row[8], row[9], row[10]}, row[11], row[12]});
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string FixJam::restart_name() const
+{
+  std::string name = restart_file;
+  const auto star = name.find('*');
+  if (star != std::string::npos) name.replace(star, 1, std::to_string(protocol.steps()));
+  return name;
 }
 
 /* ---------------------------------------------------------------------- */

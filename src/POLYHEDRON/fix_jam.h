@@ -48,8 +48,12 @@ class FixJam : public Fix {
   double etol;               // relative energy change that ends a relaxation (D_E)
   int maxiter, maxeval;      // limits of one relaxation
   std::string file;          // output prefix: <file>.csv history, <file>.json results
+  int restart_every;         // write a restart file after every N-th relaxed state (0: never)
+  std::string restart_file;  // its name; a '*' becomes the protocol step
+  bool strained;             // the pending strain is already in the box (a restart written mid-relaxation)
 
   void write_history() const;
+  std::string restart_name() const;
   void write_results() const;
   PolyGeom::JammingFit fit() const;
 };

@@ -14,6 +14,7 @@
 #include "compute.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_jam.h"
 #include "force.h"
 #include "input.h"
@@ -23,6 +24,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -36,9 +38,9 @@ using PolyGeom::JamStage;
 void Jam::command(int narg, char **arg)
 {
   if (narg != 1 && narg != 3) error->all(FLERR, "Illegal jam command: expected fix-ID [steps N]");
-  const int ifix = modify->find_fix(arg[0]);
-  if (ifix < 0) error->all(FLERR, "jam: no fix with ID {}", arg[0]);
-  fix = dynamic_cast<FixJam *>(modify->fix[ifix]);
+  Fix *named = modify->get_fix_by_id(arg[0]);
+  if (!named) error->all(FLERR, "jam: no fix with ID {}", arg[0]);
+  fix = dynamic_cast<FixJam *>(named);
   if (!fix) error->all(FLERR, "jam: fix {} is not a fix jam", arg[0]);
   int limit = -1;
   if (narg == 3) {
@@ -55,16 +57,20 @@ void Jam::command(int narg, char **arg)
   prefix = std::string("jam_") + fix->id + "_";
   add_helpers();
   for (int done = 0; fix->protocol.stage() != JamStage::DONE && done != limit; done++) {
-    apply_strain(fix->protocol.pending_strain());
+    // a restart written inside a relaxation already has this step's strain in its box
+    if (!fix->strained) apply_strain(fix->protocol.pending_strain());
+    fix->strained = true;
     const int iterations = relax(fix->protocol.halt_energy());
     JamRecord record = measure(iterations);
     const JamStage before = fix->protocol.stage();
     fix->protocol.observe(record.energy, record.z[0] > 0.0);
+    fix->strained = false;
     const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;
     record.stage = (int) (expansion_branch ? JamStage::EXPAND : JamStage::CONSOLIDATE);
     record.step = fix->protocol.steps();
     fix->history.push_back(record);
     fix->write_history();
+    if (fix->restart_every > 0 && record.step % fix->restart_every == 0) write_restart_file();
     if (comm->me == 0)
       utils::logmesg(lmp, "jam step {} {}: phi {:.8f} E {:.6e} Z {:.4f} depth {:.6e} iterations {} next strain {:.6e}\n",
                      record.step, expansion_branch ? "expand" : "consolidate", record.phi, record.energy,
@@ -76,6 +82,21 @@ void Jam::command(int narg, char **arg)
       error->warning(FLERR, "jam: consolidation did not reach the target energy within maxsteps");
     fix->write_results();
   }
+}
+
+/* ----------------------------------------------------------------------
+   written under a temporary name and renamed, so that a run killed while
+   writing leaves the previous restart file whole
+------------------------------------------------------------------------- */
+
+void Jam::write_restart_file()
+{
+  const std::string name = fix->restart_name(), partial = name + ".partial";
+  input->one("write_restart " + partial);
+  int renamed = 1;
+  if (comm->me == 0) renamed = std::rename(partial.c_str(), name.c_str()) == 0;
+  MPI_Bcast(&renamed, 1, MPI_INT, 0, world);
+  if (!renamed) error->all(FLERR, "jam: cannot rename {} to {}: {}", partial, name, utils::getsyserror());
 }
 
 /* ----------------------------------------------------------------------
@@ -131,26 +152,40 @@ int Jam::relax(double halt_energy)
 
 /* ---------------------------------------------------------------------- */
 
+Compute *Jam::helper(const std::string &name)
+{
+  return modify->get_compute_by_id(prefix + name);
+}
+
+/* ---------------------------------------------------------------------- */
+
 double Jam::scalar_of(const std::string &id)
 {
-  return modify->compute[modify->find_compute(prefix + id)]->compute_scalar();
+  return helper(id)->compute_scalar();
 }
 
 /* ----------------------------------------------------------------------
-   one force evaluation with energy and virial tallied, then the state
+   one force evaluation with energy and virial tallied, then the state.
+   The minimization just before initialised the same styles and printed
+   their warnings; the only new one run 0 would print, "no fixes with time
+   integration", means nothing for a zero-step evaluation, so warnings are
+   held back for it.
 ------------------------------------------------------------------------- */
 
 JamRecord Jam::measure(int iterations)
 {
-  for (const char *name : {"pe", "press"})
-    modify->compute[modify->find_compute(prefix + name)]->addstep(update->ntimestep);
+  for (const char *name : {"pe", "press"}) helper(name)->addstep(update->ntimestep);
+  const int maxwarn = error->get_maxwarn(), numwarn = error->get_numwarn();
+  error->set_maxwarn(-1);
   input->one("run 0 post no");
+  error->set_maxwarn(maxwarn);
+  error->set_numwarn(numwarn);
 
   JamRecord r{};
   r.energy = scalar_of("pe") / atom->natoms;
   r.pressure = scalar_of("press");
   r.phi = scalar_of("phi");
-  Compute *contacts = modify->compute[modify->find_compute(prefix + "contacts")];
+  Compute *contacts = helper("contacts");
   contacts->compute_vector();
   for (int k = 0; k < 6; k++) r.z[k] = contacts->vector[k];
   r.depth = contacts->vector[7];

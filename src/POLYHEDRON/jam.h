@@ -36,8 +36,10 @@ class Jam : public Command {
   void add_helpers();
   void remove_helpers();
   void apply_strain(double volumetric);
+  void write_restart_file();
   int relax(double halt_energy);
   struct JamRecord measure(int iterations);
+  class Compute *helper(const std::string &name);
   double scalar_of(const std::string &id);
 };
 

@@ -71,7 +71,7 @@ void OrientPolyhedra::command(int narg, char **arg)
   bigint count = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    double *qi = avec->quat[i];
+    double *qi = atom->quat[i];
     if (seed > 0) {
       random.reset(seed, atom->x[i]);
       PolyGeom::Quat g;

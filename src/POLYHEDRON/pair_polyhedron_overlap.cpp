@@ -72,7 +72,7 @@ PairPolyhedronOverlap *PairPolyhedronOverlap::require(LAMMPS *lmp, const std::st
 
 PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 {
-  const double *q = avec->quat[i];
+  const double *q = atom->quat[i];
   return PolyGeom::Pose{Vec3(atom->x[i][0], atom->x[i][1], atom->x[i][2]),
                         PolyGeom::Quat(q[0], q[1], q[2], q[3])};
 }
@@ -225,7 +225,7 @@ void PairPolyhedronOverlap::coeff(int narg, char **arg)
 void PairPolyhedronOverlap::init_style()
 {
   avec = AtomVecPolyhedron::require(lmp, "Pair style polyhedron/overlap");
-  neighbor->request(this, instance_me);
+  neighbor->add_request(this);
 
   // orientations become extra per-atom dofs; the request list is rebuilt for every minimize
   if (rotate && update->whichflag == 2) {
@@ -350,7 +350,7 @@ void PairPolyhedronOverlap::min_xf_get(int /*ignore*/)
   grow_min_arrays();
   double **torque = atom->torque;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double *q = avec->quat[i];
+    const double *q = atom->quat[i];
     const double d = diameter(i);
     const Vec3 phi = PolyGeom::rotation_log(PolyGeom::Quat(q[0], q[1], q[2], q[3]));
     const Vec3 gen = PolyGeom::rotation_left_jacobian(phi).transpose() * Vec3(torque[i][0], torque[i][1], torque[i][2]);
@@ -369,7 +369,7 @@ void PairPolyhedronOverlap::min_x_set(int /*ignore*/)
     const double d = diameter(i);
     const PolyGeom::Quat q =
         PolyGeom::rotation_exp(Vec3(min_rot[3 * i], min_rot[3 * i + 1], min_rot[3 * i + 2]) / d);
-    double *qi = avec->quat[i];
+    double *qi = atom->quat[i];
     qi[0] = q.w();
     qi[1] = q.x();
     qi[2] = q.y();

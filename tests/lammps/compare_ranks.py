@@ -21,7 +21,7 @@ def log_values(path):
     for line in open(path):
         if line.startswith("minimize"):
             in_min = True
-        if line.startswith("Step"):
+        if line.split()[:1] == ["Step"]:
             table = in_min and not energies
             continue
         if line.startswith("Loop time"):

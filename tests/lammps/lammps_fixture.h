@@ -54,7 +54,7 @@ class LammpsTest : public ::testing::Test {
     try {
       command(line);
     } catch (LAMMPS_NS::LAMMPSException &e) {    // also the per-rank LAMMPSAbortException
-      return e.message;
+      return e.what();
     }
     return "";
   }

@@ -44,7 +44,7 @@ class AtomStylePolyhedron : public LammpsTest {
   {
     int i = 0;
     while (lmp->atom->tag[i] != tag) ++i;
-    return {avec()->quat[i][0], avec()->quat[i][1], avec()->quat[i][2], avec()->quat[i][3]};
+    return {lmp->atom->quat[i][0], lmp->atom->quat[i][1], lmp->atom->quat[i][2], lmp->atom->quat[i][3]};
   }
 };
 
@@ -155,12 +155,12 @@ TEST_F(AtomStylePolyhedron, VolumeFractionAndRandomOrientations)
   command("orient_polyhedra all random 99");
   command("compute phi all polyhedron/phi");
   command("run 0");
-  auto phi = lmp->modify->compute[lmp->modify->find_compute("phi")];
+  auto phi = lmp->modify->get_compute_by_id("phi");
   EXPECT_NEAR(phi->compute_scalar(), 50.0 / 1000.0, 1e-15);
   // orientations are unit quaternions, spread over the sphere (mean of w near zero)
   double mean_w = 0.0;
   for (int i = 0; i < lmp->atom->nlocal; i++) {
-    const double *q = avec()->quat[i];
+    const double *q = lmp->atom->quat[i];
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-14);
     mean_w += q[0] / lmp->atom->nlocal;
   }
@@ -169,7 +169,7 @@ TEST_F(AtomStylePolyhedron, VolumeFractionAndRandomOrientations)
   EXPECT_THAT(error_of("orient_polyhedra all quat 0 0 0 0"), HasSubstr("non-zero"));
   EXPECT_THAT(error_of("orient_polyhedra nogroup random 5"), HasSubstr("could not find group ID nogroup"));
   command("orient_polyhedra all quat 0 0 0 2");
-  EXPECT_DOUBLE_EQ(avec()->quat[0][3], 1.0);
+  EXPECT_DOUBLE_EQ(lmp->atom->quat[0][3], 1.0);
 }
 
 TEST_F(AtomStylePolyhedron, WriteShapesExportsObjMeshes)

@@ -3,7 +3,9 @@
 #include "lammps_fixture.h"
 
 #include "fix_jam.h"
+#include "domain.h"
 #include "modify.h"
+#include "update.h"
 
 #include <gmock/gmock.h>
 
@@ -29,7 +31,7 @@ class FixJamTest : public LammpsTest {
     command("pair_coeff * * 1.0");
   }
 
-  FixJam *jam_fix() { return dynamic_cast<FixJam *>(lmp->modify->fix[lmp->modify->find_fix("protocol")]); }
+  FixJam *jam_fix() { return dynamic_cast<FixJam *>(lmp->modify->get_fix_by_id("protocol")); }
 };
 
 TEST_F(FixJamTest, EightCubesConsolidateIntoTheTargetBandAndExpandWithFallingEnergy)
@@ -98,6 +100,50 @@ TEST_F(FixJamTest, ResumingFromARestartEndsWhereAnUninterruptedRunEnds)
   EXPECT_NEAR(resumed.threshold.intercept, uninterrupted.threshold.intercept, 1e-8);
 }
 
+TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
+{
+  // LAMMPS's restart command writes files inside the minimizations, when the box already has the
+  // step's strain; the resumed step must relax that box, not strain it a second time
+  random_cubes(8);
+  command("restart 5 mid.*.restart");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file mid");
+  command("jam protocol steps 12");
+  int checked = 0;
+  for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 3; step += 5) {
+    start();
+    if (!error_of(fmt::format("read_restart mid.{}.restart", step)).empty()) continue;
+    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
+    if (!jam_fix()->strained) continue;
+    const double box = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
+    const std::size_t before = jam_fix()->history.size();
+    command("jam protocol steps 1");
+    ASSERT_EQ(jam_fix()->history.size(), before + 1);
+    EXPECT_NEAR(jam_fix()->history.back().phi, 8.0 / box, 1e-14) << "restart at timestep " << step;
+    checked++;
+  }
+  EXPECT_GE(checked, 1) << "no restart file was written inside a relaxation";
+}
+
+TEST_F(FixJamTest, ResumingWithOtherParametersIsRefusedNamingTheParameter)
+{
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file first");
+  command("jam protocol steps 3");
+  command("write_restart jam.restart");
+  start();
+  command("read_restart jam.restart");
+  EXPECT_THAT(error_of("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.1 file again"),
+              HasSubstr("the restart file's protocol has gamma 0.05"));
+  start();
+  command("read_restart jam.restart");
+  // defaults differ from the run's keywords too
+  EXPECT_THAT(error_of("fix protocol all jam"), HasSubstr("has gamma 0.05"));
+  start();
+  command("read_restart jam.restart");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file again");
+  EXPECT_EQ(jam_fix()->history.size(), 3u);
+}
+
 TEST_F(FixJamTest, BadParametersAreClearErrors)
 {
   random_cubes(8);
@@ -107,6 +153,9 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   EXPECT_THAT(error_of("fix p all jam floor 1"), HasSubstr("floor energy must be below the target"));
   EXPECT_THAT(error_of("fix p all jam colour red"), HasSubstr("unknown keyword colour"));
   EXPECT_THAT(error_of("jam nosuchfix"), HasSubstr("no fix with ID nosuchfix"));
+  command("group half id 1:4");
+  EXPECT_THAT(error_of("fix p half jam"), HasSubstr("its group must be all, not half"));
+  EXPECT_THAT(error_of("fix p all jam restart 5"), HasSubstr("restart needs N and a file name"));
   command("fix protocol all jam");
   command("pair_style none");
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));

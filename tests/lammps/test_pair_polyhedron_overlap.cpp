@@ -75,7 +75,7 @@ class PairPolyhedronOverlap : public LammpsTest {
     return s;
   }
 
-  double *quat_of(int tag) { return avec()->quat[lmp->atom->map(tag)]; }
+  double *quat_of(int tag) { return lmp->atom->quat[lmp->atom->map(tag)]; }
 
   void rotate_atom(int tag, const Vec3 &rotation)
   {
@@ -87,7 +87,7 @@ class PairPolyhedronOverlap : public LammpsTest {
     q[3] = r.z();
   }
 
-  Compute *compute(const std::string &id) { return lmp->modify->compute[lmp->modify->find_compute(id)]; }
+  Compute *compute(const std::string &id) { return lmp->modify->get_compute_by_id(id); }
 
   void separate_two_cubes(const std::string &style);
 };
