@@ -18,7 +18,7 @@ cmake -S "$work/lammps/cmake" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Relea
 cmake --build "$work/build" -j"$(nproc)" >"$work/build.log" || { tail -30 "$work/build.log"; exit 1; }
 lmp=$work/build/lmp
 
-"$lmp" -h | sed -n '/Installed packages:/,/^$/p' | tee "$work/packages.txt"
+"$lmp" -h | grep -A3 'Installed packages:' | tee "$work/packages.txt"
 grep -qw POLYHEDRON "$work/packages.txt" || { echo "FAIL: lmp -h does not list POLYHEDRON"; exit 1; }
 # the scene's closed-form overlap volume is in examples/two/in.two
 cd "$repo/examples/two"

@@ -32,10 +32,15 @@ def plot_energy(prefix, data, results):
         d = data[stage]
         keep = d["energy"] > 0
         ax.semilogy(d["phi"][keep], d["energy"][keep], style, ms=3, lw=0.8, label=stage)
-    ax.axvline(phi_j, color="k", ls="--", lw=0.8, label=f"$\\phi_J$ = {phi_j:.4f} $\\pm$ {ci:.4f}")
+    if phi_j is not None:
+        ax.axvline(phi_j, color="k", ls="--", lw=0.8, label=f"$\\phi_J$ = {phi_j:.4f} $\\pm$ {ci:.4f}")
     ax.set_xlabel("$\\phi$")
     ax.set_ylabel("mean energy per particle $E$ / $Y V_p$")
     ax.legend(loc="upper left", fontsize=8)
+    if phi_j is None:    # too few expansion states for a fit: no extrapolation to draw
+        fig.tight_layout()
+        fig.savefig(prefix + "_energy.png", dpi=120)
+        return
     inset = ax.inset_axes([0.33, 0.1, 0.3, 0.33])    # below the consolidation branch
     e = data["expand"]
     keep = e["depth"] > 0
@@ -52,6 +57,9 @@ def plot_energy(prefix, data, results):
 
 def plot_scaling(prefix, data, results):
     phi_j = results["phi_J"]["value"]
+    if phi_j is None or results["beta"]["value"] is None:
+        print(f"{prefix}: phi_J or beta undefined (too few expansion states), no scaling plot")
+        return
     beta, ci = results["beta"]["value"], results["beta"]["ci95"]
     e = data["expand"]
     keep = (e["phi"] > phi_j) & (e["energy"] > 0) & (e["depth"] > 0)

@@ -170,14 +170,19 @@ void FixJam::write_results() const
   const PolyGeom::JammingFit f = fit();
   const auto &par = protocol.parameters();
   if (comm->me != 0) return;
-  utils::logmesg(lmp,
-                 "jam results: phi_J = {:.6f} +- {:.6f} (95%, {} states), beta = {:.3f} +- {:.3f}, "
-                 "Z_J = {:.3f} +- {:.3f}\n",
-                 f.threshold.intercept, f.threshold.intercept_ci95, f.threshold.points, f.energy.slope,
-                 f.energy.slope_ci95, f.contacts.intercept, f.contacts.intercept_ci95);
+  // a line through fewer than 3 states has no interval: undefined, never "+- 0"
+  auto logged = [](const PolyGeom::LineFit &l, double value, double ci, const char *format) {
+    if (!l.valid()) return fmt::format("undefined ({} states)", l.points);
+    return fmt::format(fmt::runtime(format), value, ci);
+  };
+  utils::logmesg(lmp, "jam results: phi_J = {} ({} states, 95%), beta = {}, Z_J = {}\n",
+                 logged(f.threshold, f.threshold.intercept, f.threshold.intercept_ci95, "{:.6f} +- {:.6f}"),
+                 f.threshold.points, logged(f.energy, f.energy.slope, f.energy.slope_ci95, "{:.3f} +- {:.3f}"),
+                 logged(f.contacts, f.contacts.intercept, f.contacts.intercept_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
   auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
+    if (!l.valid()) return fmt::format("{{\"value\": null, \"ci95\": null, \"points\": {}}}", l.points);
     return fmt::format("{{\"value\": {:.17g}, \"ci95\": {:.17g}, \"points\": {}}}", value, ci, l.points);
   };
   out << "{\n";

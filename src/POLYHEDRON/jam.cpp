@@ -63,6 +63,13 @@ void Jam::command(int narg, char **arg)
     const int iterations = relax(fix->protocol.halt_energy());
     JamRecord record = measure(iterations);
     const JamStage before = fix->protocol.stage();
+    // convex bodies fill space at phi = 1 (aligned cubes jam there); past phi = 2 at least half of
+    // the particles' volume overlaps, and a consolidation that got there will not reach its target
+    if (before == JamStage::CONSOLIDATE && record.phi > 2.0)
+      error->all(FLERR,
+                 "jam: consolidation compressed the box to phi = {:.6g} > 2 without reaching the target "
+                 "energy (mean energy {:.6g}, target {:.6g}); lower fix jam's target (or the pair style's m)",
+                 record.phi, record.energy, fix->protocol.parameters().target);
     fix->protocol.observe(record.energy, record.z[0] > 0.0);
     fix->strained = false;
     const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;

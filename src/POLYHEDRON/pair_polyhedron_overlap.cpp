@@ -23,6 +23,9 @@
 #include "force.h"
 #include "memory.h"
 #include "min.h"
+#include "modify.h"
+#include "fix.h"
+#include "domain.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "polyhedron_rotation.h"
@@ -33,6 +36,9 @@
 #include <exception>
 
 using namespace LAMMPS_NS;
+
+// far more than any packing of convex bodies can have within two circumradii plus the skin
+static constexpr double MAX_EXPECTED_NEIGHBORS = 5000.0;
 using PolyGeom::Vec3;
 
 /* ---------------------------------------------------------------------- */
@@ -233,6 +239,39 @@ void PairPolyhedronOverlap::init_style()
     for (int t = 1; t <= atom->ntypes; t++) dmax = MAX(dmax, 2.0 * avec->shape(t).circumradius);
     update->minimize->request(this, 3, rotmax * dmax);
   }
+  warn_about_run_settings();
+}
+
+/* ----------------------------------------------------------------------
+   settings that give a silently wrong or ruinous run: checked at init
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::warn_about_run_settings()
+{
+  // the neighbor shell grows with the skin: one far larger than the particles fills memory
+  double rmax = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) rmax = MAX(rmax, avec->shape(t).circumradius);
+  const double shell = 2.0 * rmax + neighbor->skin;
+  const double neighbors = atom->natoms / (domain->xprd * domain->yprd * domain->zprd) * 4.0 / 3.0 * M_PI *
+                           shell * shell * shell;
+  if (neighbors > MAX_EXPECTED_NEIGHBORS)
+    error->all(FLERR,
+               "Pair style polyhedron/overlap: with neighbor skin {} each particle would have about {:.3g} "
+               "neighbors (cutoff {:.6g}, twice the largest circumradius); choose a skin near the particle "
+               "size, e.g. 'neighbor {:.3g} bin'",
+               neighbor->skin, neighbors, 2.0 * rmax, 0.1 * 2.0 * rmax);
+
+  // no integrator of LAMMPS turns these orientations except fix move (which prescribes them)
+  if (update->whichflag != 1 || !rotate || comm->me != 0) return;
+  bool integrates = false, moves = false;
+  for (const auto &fix : modify->get_fix_list()) {
+    integrates = integrates || fix->time_integrate;
+    moves = moves || utils::strmatch(fix->style, "^move");
+  }
+  if (integrates && !moves)
+    error->warning(FLERR,
+                   "Pair style polyhedron/overlap computes torques, but no fix of this run integrates "
+                   "orientations: the run moves centroids only (orientations relax under minimize)");
 }
 
 /* ----------------------------------------------------------------------
@@ -245,7 +284,10 @@ double PairPolyhedronOverlap::init_one(int i, int j)
   if (setflag[i][j] == 0) {
     if (setflag[i][i] == 0 || setflag[j][j] == 0)
       error->all(FLERR, "Pair coeff for polyhedron/overlap: types {} {} have no modulus to mix", i, j);
-    modulus[i][j] = std::sqrt(modulus[i][i] * modulus[j][j]);
+    // pair_modify mix: geometric (default) or arithmetic mean of the two moduli
+    if (mix_flag == ARITHMETIC) modulus[i][j] = 0.5 * (modulus[i][i] + modulus[j][j]);
+    else if (mix_flag == GEOMETRIC) modulus[i][j] = std::sqrt(modulus[i][i] * modulus[j][j]);
+    else error->all(FLERR, "Pair style polyhedron/overlap: pair_modify mix sixthpower has no meaning for a modulus; use geometric or arithmetic");
   }
   modulus[j][i] = modulus[i][j];
   return avec->shape(i).circumradius + avec->shape(j).circumradius;
@@ -411,4 +453,15 @@ void PairPolyhedronOverlap::collect_contacts(std::vector<PolyhedronContact> &con
                           ov.volume / MIN(shape_i.volume, shape_j.volume)});
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   per-type-pair modulus Y, for fix adapt and the library interface
+------------------------------------------------------------------------- */
+
+void *PairPolyhedronOverlap::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "modulus") == 0) return (void *) modulus;
+  return nullptr;
 }

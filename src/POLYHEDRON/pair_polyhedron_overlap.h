@@ -54,6 +54,7 @@ class PairPolyhedronOverlap : public Pair {
   void min_xf_get(int) override;
   void min_x_set(int) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
   // the pair style in use, or an error saying that `who` needs it
   static PairPolyhedronOverlap *require(class LAMMPS *, const std::string &who);
@@ -77,6 +78,7 @@ class PairPolyhedronOverlap : public Pair {
   PolyGeom::Pose pose(int) const;
   bool overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov, unsigned want);
   double diameter(int i) const;
+  void warn_about_run_settings();
   void grow_min_arrays();
 };
 

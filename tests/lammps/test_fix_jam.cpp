@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 using ::testing::HasSubstr;
 using LAMMPS_NS::FixJam;
@@ -159,4 +160,40 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   command("fix protocol all jam");
   command("pair_style none");
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));
+}
+
+TEST_F(FixJamTest, AnUnreachableTargetStopsWithAMessageNamingTheParameters)
+{
+  // with m = 20 the energy of any overlap is far below 3.2e-5 per particle
+  random_cubes(8);
+  command("pair_style polyhedron/overlap 20");
+  command("pair_coeff * * 1.0");
+  command("neighbor 0.3 bin");
+  command("fix protocol all jam target 3.2e-5 strain -0.2 file unreachable");
+  EXPECT_THAT(error_of("jam protocol"), HasSubstr("> 2 without reaching the target energy"));
+}
+
+TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
+{
+  // the aligned crystal with a large expansion strain leaves contacts after 1-2 states only
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command(fmt::format("lattice sc {}", 1.0 / std::pow(1.01, 3)));
+  command("region box block 0 2 0 2 0 2");
+  command("create_box 1 box");
+  command("create_atoms 1 box");
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  command("log few.log");
+  command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 5 floor 1e-12 file few");
+  command("jam protocol");
+  command("log none");
+  ASSERT_FALSE(jam_fix()->fit().threshold.valid());
+  std::ifstream json("few.json"), log("few.log");
+  std::stringstream text, logged;
+  text << json.rdbuf();
+  logged << log.rdbuf();
+  EXPECT_THAT(text.str(), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null"));
+  EXPECT_THAT(logged.str(), HasSubstr("phi_J = undefined ("));
+  EXPECT_THAT(logged.str(), ::testing::Not(HasSubstr("+- 0.000000")));
 }

@@ -329,3 +329,63 @@ TEST_F(PairPolyhedronOverlap, BadArgumentsAreClearErrors)
   command("pair_coeff * * 1");
   EXPECT_THAT(error_of("run 0"), HasSubstr("requires atom_style polyhedron"));
 }
+
+TEST_F(PairPolyhedronOverlap, MixingFollowsPairModifyMix)
+{
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube cube");
+  command("region box block 0 5 0 5 0 5");
+  command("create_box 2 box");
+  command("create_atoms 1 single 1 1 1");
+  command("pair_style polyhedron/overlap");
+  command("pair_coeff 1 1 1.0");
+  command("pair_coeff 2 2 4.0");
+  command("run 0 post no");
+  auto modulus = [&]() {
+    lmp->force->pair->init_one(1, 2);
+    int dim = 0;
+    auto y = static_cast<double **>(lmp->force->pair->extract("modulus", dim));
+    return y ? y[1][2] : -1.0;
+  };
+  EXPECT_DOUBLE_EQ(modulus(), 2.0);    // geometric by default
+  command("pair_modify mix arithmetic");
+  command("run 0 post no");
+  EXPECT_DOUBLE_EQ(modulus(), 2.5);
+  command("pair_modify mix sixthpower");
+  EXPECT_THAT(error_of("run 0 post no"), HasSubstr("mix sixthpower has no meaning"));
+}
+
+TEST_F(PairPolyhedronOverlap, ASkinFarLargerThanTheParticlesIsRefusedBeforeItFillsMemory)
+{
+  // cubes of side 1e-3 at phi = 0.05 with LAMMPS's default lj skin of 0.3: millions of neighbors each
+  std::ofstream("small_cube.off") << "OFF\n8 6 0\n0 0 0\n1e-3 0 0\n1e-3 1e-3 0\n0 1e-3 0\n0 0 1e-3\n1e-3 0 1e-3\n"
+                                     "1e-3 1e-3 1e-3\n0 1e-3 1e-3\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n"
+                                     "4 2 3 7 6\n4 3 0 4 7\n";
+  command("units lj");
+  command("atom_style polyhedron " + library() + " small_cube.off");
+  const double side = std::cbrt(20 * 1e-9 / 0.05);
+  command(fmt::format("region box block 0 {0} 0 {0} 0 {0}", side));
+  command("create_box 1 box");
+  command("create_atoms 1 random 20 5 NULL");
+  command("pair_style polyhedron/overlap");
+  command("pair_coeff * * 1");
+  EXPECT_THAT(error_of("run 0 post no"), HasSubstr("choose a skin near the particle size"));
+  command("neighbor 2e-4 bin");
+  EXPECT_EQ(error_of("run 0 post no"), "");
+}
+
+TEST_F(PairPolyhedronOverlap, ARunWithoutAnOrientationIntegratorWarns)
+{
+  random_overlapping("cube", 8, 0.3);
+  command("log warn.log");
+  command("fix 1 all nve");
+  command("run 1 post no");
+  command("unfix 1");
+  command("fix 2 all move linear 0 0 0");
+  command("run 1 post no");
+  command("log none");
+  std::ifstream in("warn.log");
+  int warnings = 0;
+  for (std::string line; std::getline(in, line);) warnings += line.find("no fix of this run integrates") != std::string::npos;
+  EXPECT_EQ(warnings, 1);    // fix nve warns, fix move (which prescribes orientations) does not
+}
