@@ -74,3 +74,8 @@ set_tests_properties(PackageRoute.PkgPolyhedronOn PROPERTIES RUN_SERIAL TRUE TIM
 add_test(NAME FixJam.ResumeAfterKill9
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/kill_resume.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/lammps
           ${CMAKE_SOURCE_DIR}/potentials ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+
+# Errors reach a user whose output is redirected, on 1 and 2 ranks.
+add_test(NAME Errors.VisibleWithRedirectedOutput
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/error_visibility.sh $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/potentials
+          ${CMAKE_CURRENT_BINARY_DIR}/error_visibility)

@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 [ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-version=$(../../build/lmp -h | awk '/^Large-scale/ {print $(NF-2) $(NF-1) substr($NF, 3, 2); exit}')
+help=$(../../build/lmp -h)
+version=$(awk '/^Large-scale/ {print $(NF-2) $(NF-1) substr($NF, 3, 2); exit}' <<< "$help")
 names=("$@")
 [ ${#names[@]} -eq 0 ] && names=(tetra cube octa dodeca icosa)
 for name in "${names[@]}"; do

@@ -187,3 +187,17 @@ TEST_F(AtomStylePolyhedron, WriteShapesExportsObjMeshes)
   EXPECT_EQ(vertices, 4);
   EXPECT_EQ(faces, 4);
 }
+
+TEST_F(AtomStylePolyhedron, ShapeFilesAreFoundThroughLammpsPotentials)
+{
+  command("units lj");
+  EXPECT_THAT(error_of("atom_style polyhedron platonic.poly cube"), HasSubstr("$LAMMPS_POTENTIALS"));
+  setenv("LAMMPS_POTENTIALS", POLYHEDRON_POTENTIALS_DIR, 1);
+  start();
+  command("units lj");
+  const std::string error = error_of("atom_style polyhedron platonic.poly cube");
+  unsetenv("LAMMPS_POTENTIALS");
+  EXPECT_EQ(error, "");
+  ASSERT_NE(avec(), nullptr);
+  EXPECT_EQ(avec()->shape(1).name, "cube");
+}
