@@ -65,6 +65,22 @@ namespace {
 bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const ConvexShape &b,
                                 const Pose &pb, Overlap &out, unsigned want)
 {
+  // Finely faceted shapes (>= 1000 vertices) can meet a cut whose rounding leaves a face crossing
+  // it more than twice; coarser snapping of the distances (still 1e-8 of the circumradii at most)
+  // resolves that. Every other pose keeps the first, exact answer bit for bit.
+  for (const double coarser : {1.0, 1.0e3, 1.0e6}) {
+    try {
+      return compute_snapped(a, pa, b, pb, out, want, coarser * SNAP_TOLERANCE);
+    } catch (const std::logic_error &) {
+      if (coarser == 1.0e6) throw;
+    }
+  }
+  return false;
+}
+
+bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
+                                        Overlap &out, unsigned want, double snap_tolerance)
+{
   out = Overlap();
   const double rsum = a.circumradius + b.circumradius;
   const Vec3 dx = pb.x - pa.x;
@@ -76,7 +92,7 @@ bool OverlapCalculator::compute(const ConvexShape &a, const Pose &pa, const Conv
   const Mat3 rab = ra.transpose() * rb;        // B body frame -> A body frame
   const Vec3 ta = ra.transpose() * dx;         // B's centre, A frame
   const Vec3 tb = -(rb.transpose() * dx);      // A's centre, B frame
-  snap_ = SNAP_TOLERANCE * rsum;
+  snap_ = snap_tolerance * rsum;
 
   // A plane with the other's bounding sphere outside, or the plane the other's centre lies
   // farthest outside of with all the other's vertices on or outside it, separates the pair.

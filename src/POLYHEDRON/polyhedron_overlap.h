@@ -116,6 +116,8 @@ class OverlapCalculator {
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
+  bool compute_snapped(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb, Overlap &out,
+                       unsigned want, double snap_tolerance);
   std::vector<double> centre_out_a_, centre_out_b_;    // the other's centre outside each face plane
   const ConvexShape *x_ = nullptr;  // the shape being clipped
   std::vector<Vec3> ny_;            // y's normals, x frame

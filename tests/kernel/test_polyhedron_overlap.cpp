@@ -306,6 +306,37 @@ TEST(PolyhedronOverlapOracle, RandomConvexHulls)
   }
 }
 
+// Finely faceted shapes (hulls of up to 5000 points on an ellipsoid): no kernel error, no NaN,
+// 0 <= V <= the smaller volume, the same V with A and B swapped, and the oracle where it is
+// affordable (its cost grows with edges x faces).
+TEST(PolyhedronOverlapOracle, FinelyFacetedHullsUpTo5000Vertices)
+{
+  std::mt19937_64 rng(4242);
+  for (const int n : {200, 1000, 2000, 5000}) {
+    const ConvexShape a = PolyTest::random_hull(rng, n, "fine-a"), b = PolyTest::random_hull(rng, n, "fine-b");
+    const double reach = a.circumradius + b.circumradius;
+    const int poses = n <= 2000 ? 300 : 60;
+    OverlapCalculator calc;
+    int overlapping = 0;
+    for (int i = 0; i < poses; ++i) {
+      const Pose pa{Vec3::Zero(), PolyTest::random_rotation(rng)};
+      const Pose pb = random_pose_near(rng, reach);
+      double v = -1.0, swapped = -1.0;
+      ASSERT_NO_THROW(v = calc.volume(a, pa, b, pb)) << n << " vertices, pose " << i;
+      ASSERT_NO_THROW(swapped = calc.volume(b, pb, a, pa)) << n << " vertices, pose " << i;
+      ASSERT_TRUE(std::isfinite(v));
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, std::min(a.volume, b.volume) * (1 + 1e-12));
+      EXPECT_EQ(v, swapped) << n << " vertices, pose " << i;
+      if (n <= 1000 && i % 10 == 0)
+        EXPECT_NEAR(v, PolyTest::oracle_volume(a, pa, b, pb), 1e-9 * std::min(a.volume, b.volume))
+            << n << " vertices, pose " << i;
+      overlapping += v > 0;
+    }
+    EXPECT_GT(overlapping, poses / 10) << n << " vertices";
+  }
+}
+
 // Lattice-like scenes: right-angle and 45-degree orientations on a grid of centre offsets put
 // faces in common planes, edges on common lines and vertices on faces, edges and vertices,
 // exactly or within 1e-13; every cut then runs through vertices of the other shape.

@@ -32,6 +32,19 @@ class FixJamTest : public LammpsTest {
     command("pair_coeff * * 1.0");
   }
 
+  // 2x2x2 aligned cubes at spacing 1.01 (contact depth d the same everywhere, phi = 1/(1-d)^3)
+  void aligned_cube_crystal()
+  {
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command(fmt::format("lattice sc {}", 1.0 / std::pow(1.01, 3)));
+  command("region box block 0 2 0 2 0 2");
+  command("create_box 1 box");
+  command("create_atoms 1 box");
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  }
+
   FixJam *jam_fix() { return dynamic_cast<FixJam *>(lmp->modify->get_fix_by_id("protocol")); }
 };
 
@@ -63,14 +76,7 @@ TEST_F(FixJamTest, AlignedCubeCrystalJamsAtPhiOne)
 {
   // 2x2x2 aligned cubes at spacing 1.01, compressed: the overlap depth d is the same for
   // every contact and phi = 1/(1-d)^3, so the extrapolation to d = 0 gives phi_J = 1
-  command("units lj");
-  command("atom_style polyhedron " + library() + " cube");
-  command(fmt::format("lattice sc {}", 1.0 / std::pow(1.01, 3)));
-  command("region box block 0 2 0 2 0 2");
-  command("create_box 1 box");
-  command("create_atoms 1 box");
-  command("pair_style polyhedron/overlap 2.0");
-  command("pair_coeff * * 1.0");
+  aligned_cube_crystal();
   command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 0.02 floor 1e-12 file crystal");
   command("jam protocol");
   const auto fit = jam_fix()->fit();
@@ -176,14 +182,7 @@ TEST_F(FixJamTest, AnUnreachableTargetStopsWithAMessageNamingTheParameters)
 TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
 {
   // the aligned crystal with a large expansion strain leaves contacts after 1-2 states only
-  command("units lj");
-  command("atom_style polyhedron " + library() + " cube");
-  command(fmt::format("lattice sc {}", 1.0 / std::pow(1.01, 3)));
-  command("region box block 0 2 0 2 0 2");
-  command("create_box 1 box");
-  command("create_atoms 1 box");
-  command("pair_style polyhedron/overlap 2.0");
-  command("pair_coeff * * 1.0");
+  aligned_cube_crystal();
   command("log few.log");
   command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 5 floor 1e-12 file few");
   command("jam protocol");
