@@ -54,7 +54,8 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "file") == 0) file = value;
     else if (strcmp(key, "restart") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Fix jam: keyword restart needs N and a file name");
-      restart_every = (int) positive("restart N");
+      restart_every = utils::inumeric(FLERR, value, false, lmp);
+      if (restart_every < 1) error->all(FLERR, "Fix jam: restart N must be a positive integer, not {}", value);
       restart_file = arg[iarg + 2];
       iarg++;
     } else error->all(FLERR, "Fix jam: unknown keyword {}", key);
@@ -70,7 +71,7 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
 
 static const char *const PARAMETER_NAMES[] = {"target", "strain", "gamma", "floor", "maxsteps", "etol", "maxiter",
                                               "maxeval"};
-static constexpr int NPARAMETERS = 8;
+static constexpr int NPARAMETERS = sizeof(PARAMETER_NAMES) / sizeof(PARAMETER_NAMES[0]);
 
 static std::vector<double> parameter_list(const PolyGeom::JamParameters &par, double etol, int maxiter, int maxeval)
 {

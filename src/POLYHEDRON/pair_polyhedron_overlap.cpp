@@ -19,13 +19,13 @@
 #include "atom.h"
 #include "atom_vec_polyhedron.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "memory.h"
 #include "min.h"
 #include "modify.h"
-#include "fix.h"
-#include "domain.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "polyhedron_rotation.h"
@@ -36,10 +36,10 @@
 #include <exception>
 
 using namespace LAMMPS_NS;
+using PolyGeom::Vec3;
 
 // far more than any packing of convex bodies can have within two circumradii plus the skin
 static constexpr double MAX_EXPECTED_NEIGHBORS = 5000.0;
-using PolyGeom::Vec3;
 
 /* ---------------------------------------------------------------------- */
 
@@ -234,24 +234,28 @@ void PairPolyhedronOverlap::init_style()
   neighbor->add_request(this);
 
   // orientations become extra per-atom dofs; the request list is rebuilt for every minimize
-  if (rotate && update->whichflag == 2) {
-    double dmax = 0.0;
-    for (int t = 1; t <= atom->ntypes; t++) dmax = MAX(dmax, 2.0 * avec->shape(t).circumradius);
-    update->minimize->request(this, 3, rotmax * dmax);
-  }
-  warn_about_run_settings();
+  const double dmax = 2.0 * largest_circumradius();
+  if (rotate && update->whichflag == 2) update->minimize->request(this, 3, rotmax * dmax);
+  check_run_settings(dmax);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPolyhedronOverlap::largest_circumradius() const
+{
+  double rmax = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) rmax = MAX(rmax, avec->shape(t).circumradius);
+  return rmax;
 }
 
 /* ----------------------------------------------------------------------
    settings that give a silently wrong or ruinous run: checked at init
 ------------------------------------------------------------------------- */
 
-void PairPolyhedronOverlap::warn_about_run_settings()
+void PairPolyhedronOverlap::check_run_settings(double cutmax)
 {
   // the neighbor shell grows with the skin: one far larger than the particles fills memory
-  double rmax = 0.0;
-  for (int t = 1; t <= atom->ntypes; t++) rmax = MAX(rmax, avec->shape(t).circumradius);
-  const double shell = 2.0 * rmax + neighbor->skin;
+  const double shell = cutmax + neighbor->skin;
   const double neighbors = atom->natoms / (domain->xprd * domain->yprd * domain->zprd) * 4.0 / 3.0 * M_PI *
                            shell * shell * shell;
   if (neighbors > MAX_EXPECTED_NEIGHBORS)
@@ -259,7 +263,7 @@ void PairPolyhedronOverlap::warn_about_run_settings()
                "Pair style polyhedron/overlap: with neighbor skin {} each particle would have about {:.3g} "
                "neighbors (cutoff {:.6g}, twice the largest circumradius); choose a skin near the particle "
                "size, e.g. 'neighbor {:.3g} bin'",
-               neighbor->skin, neighbors, 2.0 * rmax, 0.1 * 2.0 * rmax);
+               neighbor->skin, neighbors, cutmax, 0.1 * cutmax);
 
   // no integrator of LAMMPS turns these orientations except fix move (which prescribes them)
   if (update->whichflag != 1 || !rotate || comm->me != 0) return;

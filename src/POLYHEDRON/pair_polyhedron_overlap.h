@@ -78,7 +78,8 @@ class PairPolyhedronOverlap : public Pair {
   PolyGeom::Pose pose(int) const;
   bool overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov, unsigned want);
   double diameter(int i) const;
-  void warn_about_run_settings();
+  double largest_circumradius() const;
+  void check_run_settings(double cutmax);
   void grow_min_arrays();
 };
 

@@ -153,7 +153,7 @@ TEST_F(CoreOrientation, DumpNamesOrientationColumnsTheWayOvitoMapsThem)
   EXPECT_EQ(radius, 1.0);
 }
 
-TEST_F(CoreOrientation, ReadDataRefusesAQuaternionThatIsNotFiniteInARestart)
+TEST_F(CoreOrientation, ReadRestartRefusesAZeroQuaternion)
 {
   overlapping_cluster();
   lmp->atom->quat[0][0] = lmp->atom->quat[0][1] = lmp->atom->quat[0][2] = lmp->atom->quat[0][3] = 0.0;

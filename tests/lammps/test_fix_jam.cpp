@@ -163,6 +163,7 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   command("group half id 1:4");
   EXPECT_THAT(error_of("fix p half jam"), HasSubstr("its group must be all, not half"));
   EXPECT_THAT(error_of("fix p all jam restart 5"), HasSubstr("restart needs N and a file name"));
+  EXPECT_THAT(error_of("fix p all jam restart 0 jam.restart"), HasSubstr("restart N must be a positive integer"));
   command("fix protocol all jam");
   command("pair_style none");
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));
