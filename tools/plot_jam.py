@@ -22,7 +22,15 @@ def load(prefix):
     with open(prefix + ".json") as f:
         results = json.load(f)
     col = lambda name, stage: np.array([float(r[name]) for r in rows if r["stage"] == stage])
-    return {s: {k: col(k, s) for k in ("phi", "energy", "depth")} for s in ("consolidate", "expand")}, results
+    data = {s: {k: col(k, s) for k in ("phi", "energy", "depth", "equilibrium")} for s in ("consolidate", "expand")}
+    return data, results
+
+
+def window(data, results):
+    """the expansion states in equilibrium inside the fit's phi range"""
+    e = data["expand"]
+    low, high = results["fit_phi_range"]
+    return (e["equilibrium"] == 1) & (e["depth"] > 0) & (e["phi"] >= low) & (e["phi"] <= high)
 
 
 def plot_energy(prefix, data, results):
@@ -43,10 +51,11 @@ def plot_energy(prefix, data, results):
         return
     inset = ax.inset_axes([0.33, 0.1, 0.3, 0.33])    # below the consolidation branch
     e = data["expand"]
-    keep = e["depth"] > 0
-    inset.plot(e["depth"][keep], e["phi"][keep], "s", ms=3)
-    dd = np.linspace(0, e["depth"][keep].max(), 20)
-    slope = np.polyfit(e["depth"][keep], e["phi"][keep], 1)[0]
+    keep, fitted = e["depth"] > 0, window(data, results)
+    inset.plot(e["depth"][keep], e["phi"][keep], "s", ms=3, mfc="none", label="expansion")
+    inset.plot(e["depth"][fitted], e["phi"][fitted], "s", ms=3, label="fitted")
+    dd = np.linspace(0, e["depth"][fitted].max(), 20)
+    slope = np.polyfit(e["depth"][fitted], e["phi"][fitted], 1)[0]
     inset.plot(dd, phi_j + slope * dd, "k-", lw=0.8)
     inset.set_xlabel("depth $d$", fontsize=7)
     inset.set_ylabel("$\\phi$", fontsize=7)
@@ -63,9 +72,11 @@ def plot_scaling(prefix, data, results):
     beta, ci = results["beta"]["value"], results["beta"]["ci95"]
     e = data["expand"]
     keep = (e["phi"] > phi_j) & (e["energy"] > 0) & (e["depth"] > 0)
-    x, y = e["phi"][keep] - phi_j, e["energy"][keep]
+    fitted = keep & window(data, results)
     fig, ax = plt.subplots(figsize=(5, 4))
-    ax.loglog(x, y, "s", ms=4, label="expansion states")
+    ax.loglog(e["phi"][keep] - phi_j, e["energy"][keep], "s", ms=4, mfc="none", label="expansion states")
+    x, y = e["phi"][fitted] - phi_j, e["energy"][fitted]
+    ax.loglog(x, y, "s", ms=4, label="fitted (near jamming, in equilibrium)")
     if len(x) > 1:
         xx = np.geomspace(x.min(), x.max(), 20)
         c = np.exp(np.mean(np.log(y) - beta * np.log(x)))

@@ -11,19 +11,25 @@
 
 #include "atom.h"
 #include "atom_vec_polyhedron.h"
+#include "pair_polyhedron_overlap.h"
 #include "error.h"
 #include "update.h"
 
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   compute ID group polyhedron/fnorm [relative]
+------------------------------------------------------------------------- */
 
 ComputePolyhedronFnorm::ComputePolyhedronFnorm(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), avec(nullptr)
+    Compute(lmp, narg, arg), pair(nullptr), relative(false)
 {
-  if (narg != 3) error->all(FLERR, "Illegal compute polyhedron/fnorm command: expected no arguments");
+  if (narg > 4 || (narg == 4 && strcmp(arg[3], "relative") != 0))
+    error->all(FLERR, "Illegal compute polyhedron/fnorm command: expected no argument or 'relative'");
+  relative = narg == 4;
   scalar_flag = 1;
   extscalar = 0;
 }
@@ -32,27 +38,29 @@ ComputePolyhedronFnorm::ComputePolyhedronFnorm(LAMMPS *lmp, int narg, char **arg
 
 void ComputePolyhedronFnorm::init()
 {
-  avec = AtomVecPolyhedron::require(lmp, "Compute polyhedron/fnorm");
+  AtomVecPolyhedron::require(lmp, "Compute polyhedron/fnorm");
+  pair = PairPolyhedronOverlap::require(lmp, "Compute polyhedron/fnorm");
 }
 
 /* ----------------------------------------------------------------------
    sqrt(sum |F_i|^2 + |torque_i / D_i|^2): the length of the energy gradient
    the minimizer sees (D_i: bounding-sphere diameter), unlike thermo fnorm,
-   which ignores torques
+   which ignores torques; relative: the root mean square of that per
+   particle over the mean contact force |F_ij| of the last force evaluation
 ------------------------------------------------------------------------- */
 
 double ComputePolyhedronFnorm::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  double **f = atom->f, **torque = atom->torque;
-  double local = 0.0;
+  double local[4] = {0.0, 0.0, pair->contact_force_sum(), pair->contact_count()};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const double d = 2.0 * avec->shape(atom->type[i]).circumradius;
-    for (int k = 0; k < 3; k++) local += f[i][k] * f[i][k] + torque[i][k] * torque[i][k] / (d * d);
+    local[0] += pair->gradient_sqr(i);
+    local[1] += 1.0;
   }
-  double total = 0.0;
-  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-  scalar = std::sqrt(total);
+  double total[4];
+  MPI_Allreduce(local, total, 4, MPI_DOUBLE, MPI_SUM, world);
+  scalar = relative ? PairPolyhedronOverlap::relative_residual(total[0], total[1], total[2], total[3])
+                    : std::sqrt(total[0]);
   return scalar;
 }

@@ -27,7 +27,8 @@ class ComputePolyhedronFnorm : public Compute {
   double compute_scalar() override;
 
  private:
-  class AtomVecPolyhedron *avec;
+  class PairPolyhedronOverlap *pair;
+  bool relative;    // divided by sqrt(group count) and the mean contact force
 };
 
 }    // namespace LAMMPS_NS

@@ -9,8 +9,10 @@
 
 #include "fix_jam.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "min.h"
 
 #include <cmath>
 #include <cstring>
@@ -19,15 +21,35 @@
 using namespace LAMMPS_NS;
 
 static const char *STAGE_NAMES[] = {"consolidate", "expand", "done"};
-static constexpr int RECORD_DOUBLES = 13;
+static constexpr int RECORD_DOUBLES = 17;
+// first value of the restart block; older blocks began with the (positive) target energy
+static constexpr double RESTART_FORMAT = -2.0;
+// relative residual that ends a relaxation with the POLYHEDRON min styles, unless given
+static constexpr double DEFAULT_FTOL = 1.0e-10;
+
+/* ---------------------------------------------------------------------- */
+
+const char *JamRecord::stop_name() const
+{
+  switch (stop) {
+    case Min::ETOL: return "etol";
+    case Min::FTOL: return "ftol";
+    case Min::ZEROFORCE: return "zeroforce";
+    case Min::TIMEOUT: return "halt";
+    case Min::MAXITER: return "maxiter";
+    case Min::MAXEVAL: return "maxeval";
+    case Min::MAXVDOTF: return "uphill";
+    default: return "linesearch";
+  }
+}
 
 /* ----------------------------------------------------------------------
    fix ID group jam keyword value ...
 ------------------------------------------------------------------------- */
 
 FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), etol(1.0e-12), maxiter(100000), maxeval(1000000), file("jam"), restart_every(0),
-    strained(false)
+    Fix(lmp, narg, arg), etol_consolidate(-1.0), etol_expand(-1.0), ftol(-1.0), maxiter(1000000),
+    maxeval(10000000), file("jam"), restart_every(0), strained(false)
 {
   restart_global = 1;
   if (igroup != 0) error->all(FLERR, "Fix jam: the protocol strains the whole box, so its group must be all, not {}", arg[1]);
@@ -47,7 +69,10 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix jam: consolidation strain must compress, -1 < strain < 0, not {}", value);
     } else if (strcmp(key, "gamma") == 0) par.gamma = positive("gamma");
     else if (strcmp(key, "floor") == 0) par.floor = positive("floor energy");
-    else if (strcmp(key, "etol") == 0) etol = positive("etol");
+    else if (strcmp(key, "etol") == 0) etol_consolidate = etol_expand = positive("etol");
+    else if (strcmp(key, "etol_consolidate") == 0) etol_consolidate = positive("etol_consolidate");
+    else if (strcmp(key, "etol_expand") == 0) etol_expand = positive("etol_expand");
+    else if (strcmp(key, "ftol") == 0) ftol = positive("ftol");
     else if (strcmp(key, "maxsteps") == 0) par.max_steps = (int) positive("maxsteps");
     else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
     else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
@@ -69,25 +94,31 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
    the history, as one block of doubles
 ------------------------------------------------------------------------- */
 
-static const char *const PARAMETER_NAMES[] = {"target", "strain", "gamma", "floor", "maxsteps", "etol", "maxiter",
-                                              "maxeval"};
+static const char *const PARAMETER_NAMES[] = {"target",      "strain", "gamma",   "floor",  "maxsteps",
+                                              "etol_consolidate", "etol_expand", "ftol", "maxiter", "maxeval"};
 static constexpr int NPARAMETERS = sizeof(PARAMETER_NAMES) / sizeof(PARAMETER_NAMES[0]);
 
-static std::vector<double> parameter_list(const PolyGeom::JamParameters &par, double etol, int maxiter, int maxeval)
+std::vector<double> FixJam::parameter_list() const
 {
-  return {par.target, par.strain, par.gamma, par.floor, (double) par.max_steps, etol, (double) maxiter, (double) maxeval};
+  const auto &par = protocol.parameters();
+  return {par.target,       par.strain,  par.gamma, par.floor,         (double) par.max_steps,
+          etol_consolidate, etol_expand, ftol,      (double) maxiter, (double) maxeval};
 }
 
 void FixJam::write_restart(FILE *fp)
 {
-  std::vector<double> list = parameter_list(protocol.parameters(), etol, maxiter, maxeval);
+  std::vector<double> list = {RESTART_FORMAT};
+  const std::vector<double> parameters = parameter_list();
+  list.insert(list.end(), parameters.begin(), parameters.end());
   list.push_back(strained ? 1.0 : 0.0);
   const std::vector<double> state = protocol.state();
   list.insert(list.end(), state.begin(), state.end());
   list.push_back((double) history.size());
   for (const auto &r : history) {
-    const double row[RECORD_DOUBLES] = {(double) r.stage, (double) r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1],
-                                        r.z[2], r.z[3], r.z[4], r.z[5], r.pressure, r.iterations};
+    const double row[RECORD_DOUBLES] = {(double) r.stage, (double) r.step, r.phi,      r.energy,      r.depth,
+                                        r.z[0],           r.z[1],          r.z[2],     r.z[3],        r.z[4],
+                                        r.z[5],           r.pressure,      r.iterations, r.evaluations, r.residual,
+                                        r.residual_floor, (double) r.stop};
     list.insert(list.end(), row, row + RECORD_DOUBLES);
   }
   if (comm->me == 0) {
@@ -104,7 +135,11 @@ void FixJam::write_restart(FILE *fp)
 void FixJam::restart(char *buf)
 {
   const double *list = (const double *) buf;
-  const std::vector<double> now = parameter_list(protocol.parameters(), etol, maxiter, maxeval);
+  if (list[0] != RESTART_FORMAT)
+    error->all(FLERR, "Fix jam {}: the restart file holds the protocol of an older POLYHEDRON version; "
+               "start the protocol again", id);
+  list++;
+  const std::vector<double> now = parameter_list();
   for (int k = 0; k < NPARAMETERS; k++)
     if (list[k] != now[k])
       error->all(FLERR,
@@ -120,7 +155,8 @@ void FixJam::restart(char *buf)
   for (int n = 0; n < nrecords; n++) {
     const double *row = list + nstate + 1 + n * RECORD_DOUBLES;
     history.push_back({(int) row[0], (int) row[1], row[2], row[3], row[4],
-                       {row[5], row[6], row[7], row[8], row[9], row[10]}, row[11], row[12]});
+                       {row[5], row[6], row[7], row[8], row[9], row[10]}, row[11], row[12], row[13], row[14],
+                       row[15], (int) row[16]});
   }
 }
 
@@ -140,7 +176,7 @@ PolyGeom::JammingFit FixJam::fit() const
 {
   std::vector<double> phi, e, d, z;
   for (const auto &r : history) {
-    if (r.stage != (int) PolyGeom::JamStage::EXPAND) continue;
+    if (r.stage != (int) PolyGeom::JamStage::EXPAND || !in_equilibrium(r)) continue;
     phi.push_back(r.phi);
     e.push_back(r.energy);
     d.push_back(r.depth);
@@ -157,11 +193,13 @@ void FixJam::write_history() const
   std::ofstream out(file + ".csv");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.csv", file);
   out << "stage,step,phi,energy,depth,Z,Z_vertex_face,Z_edge_edge,Z_edge_face,Z_face_face,Z_other,pressure,"
-         "iterations\n";
+         "iterations,evaluations,residual,residual_floor,stop,equilibrium\n";
   for (const auto &r : history)
-    out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n",
+    out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},"
+                       "{:.6g},{:.6g},{},{}\n",
                        STAGE_NAMES[r.stage], r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1], r.z[2], r.z[3],
-                       r.z[4], r.z[5], r.pressure, (long) r.iterations);
+                       r.z[4], r.z[5], r.pressure, (long) r.iterations, (long) r.evaluations, r.residual,
+                       r.residual_floor, r.stop_name(), in_equilibrium(r) ? 1 : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -171,15 +209,25 @@ void FixJam::write_results() const
   const PolyGeom::JammingFit f = fit();
   const auto &par = protocol.parameters();
   if (comm->me != 0) return;
+  int expanded = 0, excluded = 0;
+  for (const auto &r : history)
+    if (r.stage == (int) PolyGeom::JamStage::EXPAND) {
+      expanded++;
+      excluded += in_equilibrium(r) ? 0 : 1;
+    }
+  if (excluded)
+    utils::logmesg(lmp, "jam: {} of {} expansion states are not in equilibrium (relative residual above {:.3g}) "
+                   "and stay out of the fits\n", excluded, expanded, relative_ftol());
   // a line through fewer than 3 states has no interval: undefined, never "+- 0"
   auto logged = [](const PolyGeom::LineFit &l, double value, double ci, const char *format) {
     if (!l.valid()) return fmt::format("undefined ({} states)", l.points);
     return fmt::format(fmt::runtime(format), value, ci);
   };
-  utils::logmesg(lmp, "jam results: phi_J = {} ({} states, 95%), beta = {}, Z_J = {}\n",
-                 logged(f.threshold, f.threshold.intercept, f.threshold.intercept_ci95, "{:.6f} +- {:.6f}"),
-                 f.threshold.points, logged(f.energy, f.energy.slope, f.energy.slope_ci95, "{:.3f} +- {:.3f}"),
-                 logged(f.contacts, f.contacts.intercept, f.contacts.intercept_ci95, "{:.3f} +- {:.3f}"));
+  utils::logmesg(lmp, "jam results: phi_J = {}{} ({} states, phi {:.6f} to {:.6f}, 95%), beta = {}, Z_J = {}\n",
+                 logged(f.threshold, f.phi_j, f.phi_j_ci95, "{:.6f} +- {:.6f}"),
+                 f.bounded ? " (bounded by the lowest jammed state)" : "", f.threshold.points, f.phi_low,
+                 f.phi_high, logged(f.energy, f.beta, f.beta_ci95, "{:.3f} +- {:.3f}"),
+                 logged(f.contacts, f.z_j, f.z_j_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
   auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
@@ -187,12 +235,51 @@ void FixJam::write_results() const
     return fmt::format("{{\"value\": {:.17g}, \"ci95\": {:.17g}, \"points\": {}}}", value, ci, l.points);
   };
   out << "{\n";
+  out << fmt::format("  \"N\": {},\n", atom->natoms);
   out << fmt::format("  \"consolidated\": {},\n", protocol.consolidated() ? "true" : "false");
-  out << fmt::format("  \"phi_J\": {},\n", fitted(f.threshold, f.threshold.intercept, f.threshold.intercept_ci95));
-  out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.energy.slope, f.energy.slope_ci95));
-  out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.contacts.intercept, f.contacts.intercept_ci95));
+  out << fmt::format("  \"phi_J\": {},\n", fitted(f.threshold, f.phi_j, f.phi_j_ci95));
+  out << fmt::format("  \"phi_J_bounded\": {},\n", f.bounded ? "true" : "false");
+  out << fmt::format("  \"phi_J_window_spread\": {:.17g},\n", f.window_spread);
+  out << fmt::format("  \"fit_phi_range\": [{:.17g}, {:.17g}],\n", f.phi_low, f.phi_high);
+  out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.beta, f.beta_ci95));
+  out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.z_j, f.z_j_ci95));
+  out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
-                     "\"floor\": {}, \"etol\": {}}},\n",
-                     par.target, par.strain, par.gamma, par.exponent, par.floor, etol);
+                     "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}}},\n",
+                     par.target, par.strain, par.gamma, par.exponent, par.floor, etol(PolyGeom::JamStage::CONSOLIDATE),
+                     etol(PolyGeom::JamStage::EXPAND), relative_ftol());
   out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
+}
+
+/* ----------------------------------------------------------------------
+   where the input gives none, the tolerances of Smith, Alam & Fisher:
+   D_E = 1e-12 at N = 25, 2.5e-13 at N = 100 and 6.25e-14 at N = 400 in
+   consolidation (1e-12 * 25 / N), 1e-8 in the expansion of N >= 100
+------------------------------------------------------------------------- */
+
+double FixJam::relative_ftol() const
+{
+  return ftol > 0.0 ? ftol : DEFAULT_FTOL;
+}
+
+/* ----------------------------------------------------------------------
+   judged by the residual whatever stopped the minimizer: a relaxation
+   that ended on D_E, a cap or a failed line search may still be (or not
+   be) in equilibrium
+------------------------------------------------------------------------- */
+
+bool FixJam::in_equilibrium(const JamRecord &r) const
+{
+  return r.stop == Min::ZEROFORCE || r.residual < MAX(relative_ftol(), r.residual_floor);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixJam::etol(PolyGeom::JamStage stage) const
+{
+  const double n = (double) atom->natoms;
+  const double consolidate = etol_consolidate > 0.0 ? etol_consolidate : 1.0e-12 * MIN(1.0, 25.0 / n);
+  if (stage == PolyGeom::JamStage::CONSOLIDATE) return consolidate;
+  if (etol_expand > 0.0) return etol_expand;
+  return n >= 100.0 ? 1.0e-8 : consolidate;
 }

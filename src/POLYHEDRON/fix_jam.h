@@ -32,7 +32,11 @@ struct JamRecord {
   double phi, energy, depth;
   double z[6];    // total, vertex-face, edge-edge, edge-face, face-face, other
   double pressure;
-  double iterations;
+  double iterations, evaluations;    // of the relaxation that ended in this state
+  double residual;                   // force-and-torque residual over the mean contact force
+  double residual_floor;             // the least residual double precision allows there (0: unknown)
+  int stop;                          // why the relaxation ended: a Min::MAXITER ... value
+  const char *stop_name() const;
 };
 
 // Parameters, state and history of the jamming protocol; the jam command drives it.
@@ -45,7 +49,8 @@ class FixJam : public Fix {
 
   PolyGeom::JamProtocol protocol;
   std::vector<JamRecord> history;
-  double etol;               // relative energy change that ends a relaxation (D_E)
+  double etol_consolidate, etol_expand;    // D_E that ends a relaxation, as given (-1: the paper's)
+  double ftol;                             // relative residual that ends one, as given (-1: default)
   int maxiter, maxeval;      // limits of one relaxation
   std::string file;          // output prefix: <file>.csv history, <file>.json results
   int restart_every;         // write a restart file after every N-th relaxed state (0: never)
@@ -55,7 +60,16 @@ class FixJam : public Fix {
   void write_history() const;
   std::string restart_name() const;
   void write_results() const;
+  // D_E of a relaxation in this stage: as given, or the paper's value for this N
+  double etol(PolyGeom::JamStage stage) const;
+  // the relative residual the POLYHEDRON min styles relax to
+  double relative_ftol() const;
+  // residual below relative_ftol() (or below what double precision allows), or no force at all
+  bool in_equilibrium(const JamRecord &r) const;
   PolyGeom::JammingFit fit() const;
+
+ private:
+  std::vector<double> parameter_list() const;
 };
 
 }    // namespace LAMMPS_NS

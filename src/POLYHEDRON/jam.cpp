@@ -18,7 +18,7 @@
 #include "fix_jam.h"
 #include "force.h"
 #include "input.h"
-#include "min.h"
+#include "min_polyhedron.h"
 #include "modify.h"
 #include "pair_polyhedron_overlap.h"
 #include "update.h"
@@ -53,6 +53,11 @@ void Jam::command(int narg, char **arg)
     error->all(FLERR, "jam requires an orthogonal box periodic in x, y and z");
   if (atom->natoms == 0) error->all(FLERR, "jam: there are no particles");
   fix->protocol.set_exponent(pair->energy_exponent());
+  relative_ftol = utils::strmatch(update->minimize_style, "^polyhedron/");
+  if (fix->ftol > 0.0 && !relative_ftol)
+    error->all(FLERR, "jam: fix {} ftol is a residual relative to the mean contact force, which only "
+               "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
+               update->minimize_style);
 
   prefix = std::string("jam_") + fix->id + "_";
   add_helpers();
@@ -60,8 +65,8 @@ void Jam::command(int narg, char **arg)
     // a restart written inside a relaxation already has this step's strain in its box
     if (!fix->strained) apply_strain(fix->protocol.pending_strain());
     fix->strained = true;
-    const int iterations = relax(fix->protocol.halt_energy());
-    JamRecord record = measure(iterations);
+    relax(fix->protocol.halt_energy(), fix->etol(fix->protocol.stage()));
+    JamRecord record = measure();
     const JamStage before = fix->protocol.stage();
     // convex bodies fill space at phi = 1 (aligned cubes jam there); past phi = 2 at least half of
     // the particles' volume overlaps, and a consolidation that got there will not reach its target
@@ -79,9 +84,12 @@ void Jam::command(int narg, char **arg)
     fix->write_history();
     if (fix->restart_every > 0 && record.step % fix->restart_every == 0) write_restart_file();
     if (comm->me == 0)
-      utils::logmesg(lmp, "jam step {} {}: phi {:.8f} E {:.6e} Z {:.4f} depth {:.6e} iterations {} next strain {:.6e}\n",
+      utils::logmesg(lmp,
+                     "jam step {} {}: phi {:.8f} E {:.6e} Z {:.4f} depth {:.6e} iterations {} evaluations {} "
+                     "residual {:.3e} stop {} next strain {:.6e}\n",
                      record.step, expansion_branch ? "expand" : "consolidate", record.phi, record.energy,
-                     record.z[0], record.depth, iterations, fix->protocol.pending_strain());
+                     record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
+                     record.residual, record.stop_name(), fix->protocol.pending_strain());
   }
   remove_helpers();
   if (fix->protocol.stage() == JamStage::DONE) {
@@ -117,6 +125,7 @@ void Jam::add_helpers()
   input->one(fmt::format("compute {}press all pressure NULL virial", prefix));
   input->one(fmt::format("compute {}contacts all polyhedron/contacts", prefix));
   input->one(fmt::format("compute {}phi all polyhedron/phi", prefix));
+  input->one(fmt::format("compute {}residual all polyhedron/fnorm relative", prefix));
   input->one(fmt::format("variable {}emean equal c_{}pe/atoms", prefix, prefix));
   // the quadratic and backtrack line searches stall on soft overlap energies
   input->one("min_modify line forcezero");
@@ -126,7 +135,7 @@ void Jam::add_helpers()
 
 void Jam::remove_helpers()
 {
-  for (const char *name : {"pe", "press", "contacts", "phi"}) input->one(fmt::format("uncompute {}{}", prefix, name));
+  for (const char *name : {"pe", "press", "contacts", "phi", "residual"}) input->one(fmt::format("uncompute {}{}", prefix, name));
   input->one(fmt::format("variable {}emean delete", prefix));
 }
 
@@ -142,19 +151,19 @@ void Jam::apply_strain(double volumetric)
 }
 
 /* ----------------------------------------------------------------------
-   CG to equilibrium (relative energy change below etol) or, during
-   consolidation, until the mean energy falls below halt_energy
+   the minimizer to equilibrium (relative energy change below etol, and
+   with the POLYHEDRON min styles the relative residual below fix jam's
+   ftol) or
+   until the mean energy falls below halt_energy
 ------------------------------------------------------------------------- */
 
-int Jam::relax(double halt_energy)
+void Jam::relax(double halt_energy, double etol)
 {
-  const bigint start = update->ntimestep;
-  if (halt_energy > 0.0)
-    input->one(fmt::format("fix {}halt all halt 1 v_{}emean < {:.17g} error continue message no", prefix, prefix,
-                           halt_energy));
-  input->one(fmt::format("minimize {:.17g} 0 {} {}", fix->etol, fix->maxiter, fix->maxeval));
-  if (halt_energy > 0.0) input->one(fmt::format("unfix {}halt", prefix));
-  return (int) (update->ntimestep - start);
+  input->one(fmt::format("fix {}halt all halt 1 v_{}emean < {:.17g} error continue message no", prefix, prefix,
+                         halt_energy));
+  input->one(fmt::format("minimize {:.17g} {:.17g} {} {}", etol, relative_ftol ? fix->relative_ftol() : 0.0, fix->maxiter,
+                         fix->maxeval));
+  input->one(fmt::format("unfix {}halt", prefix));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -179,8 +188,16 @@ double Jam::scalar_of(const std::string &id)
    held back for it.
 ------------------------------------------------------------------------- */
 
-JamRecord Jam::measure(int iterations)
+JamRecord Jam::measure()
 {
+  const Min *min = update->minimize;
+  JamRecord r{};
+  r.iterations = min->niter;
+  r.evaluations = min->neval;
+  r.stop = min->stop_condition;
+  const auto *ours = dynamic_cast<const MinPolyhedron *>(min);
+  r.residual_floor = ours ? ours->residual_floor() : 0.0;
+
   for (const char *name : {"pe", "press"}) helper(name)->addstep(update->ntimestep);
   const int maxwarn = error->get_maxwarn(), numwarn = error->get_numwarn();
   error->set_maxwarn(-1);
@@ -188,14 +205,13 @@ JamRecord Jam::measure(int iterations)
   error->set_maxwarn(maxwarn);
   error->set_numwarn(numwarn);
 
-  JamRecord r{};
   r.energy = scalar_of("pe") / atom->natoms;
+  r.residual = scalar_of("residual");
   r.pressure = scalar_of("press");
   r.phi = scalar_of("phi");
   Compute *contacts = helper("contacts");
   contacts->compute_vector();
   for (int k = 0; k < 6; k++) r.z[k] = contacts->vector[k];
   r.depth = contacts->vector[7];
-  r.iterations = iterations;
   return r;
 }

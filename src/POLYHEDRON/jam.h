@@ -32,13 +32,14 @@ class Jam : public Command {
  private:
   class FixJam *fix = nullptr;
   std::string prefix;    // of the helper computes, variable and fix
+  bool relative_ftol = false;    // the min style is one of POLYHEDRON's, which test fix jam's ftol
 
   void add_helpers();
   void remove_helpers();
   void apply_strain(double volumetric);
   void write_restart_file();
-  int relax(double halt_energy);
-  struct JamRecord measure(int iterations);
+  void relax(double halt_energy, double etol);
+  struct JamRecord measure();
   class Compute *helper(const std::string &name);
   double scalar_of(const std::string &id);
 };

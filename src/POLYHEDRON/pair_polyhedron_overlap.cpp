@@ -24,7 +24,7 @@
 #include "fix.h"
 #include "force.h"
 #include "memory.h"
-#include "min.h"
+#include "min_polyhedron.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -44,7 +44,8 @@ static constexpr double MAX_EXPECTED_NEIGHBORS = 5000.0;
 /* ---------------------------------------------------------------------- */
 
 PairPolyhedronOverlap::PairPolyhedronOverlap(LAMMPS *lmp) :
-    Pair(lmp), exponent(2.0), rotate(1), rotmax(0.1), modulus(nullptr), avec(nullptr), nmax_min(0),
+    Pair(lmp), exponent(2.0), rotate(1), rotmax(0.1), modulus(nullptr), avec(nullptr), force_sum(0.0),
+    touching(0.0), largest_reduced(0.0), nmax_min(0),
     min_rot(nullptr), min_torque(nullptr)
 {
   single_enable = 0;
@@ -110,9 +111,28 @@ double PairPolyhedronOverlap::diameter(int i) const
 
 /* ---------------------------------------------------------------------- */
 
+double PairPolyhedronOverlap::gradient_sqr(int i) const
+{
+  const double *f = atom->f[i], *t = atom->torque[i];
+  const double d = diameter(i);
+  return f[0] * f[0] + f[1] * f[1] + f[2] * f[2] + (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]) / (d * d);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPolyhedronOverlap::relative_residual(double gradient_sqr_sum, double natoms, double force_sum,
+                                                double touching)
+{
+  if (touching <= 0.0 || force_sum <= 0.0) return gradient_sqr_sum > 0.0 ? INFINITY : 0.0;
+  return std::sqrt(gradient_sqr_sum / natoms) / (force_sum / touching);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairPolyhedronOverlap::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  force_sum = touching = largest_reduced = 0.0;
 
   double **f = atom->f;
   double **torque = atom->torque;
@@ -144,6 +164,11 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
       f[i][1] += fi.y();
       f[i][2] += fi.z();
       const bool tally_j = newton_pair || j < nlocal;
+      // without newton_pair a pair with a ghost partner is computed on both ranks
+      const double share = tally_j ? 1.0 : 0.5;
+      force_sum += share * fi.norm();
+      touching += share;
+      largest_reduced = MAX(largest_reduced, reduced);
       if (tally_j) {
         f[j][0] -= fi.x();
         f[j][1] -= fi.y();
@@ -235,7 +260,9 @@ void PairPolyhedronOverlap::init_style()
 
   // orientations become extra per-atom dofs; the request list is rebuilt for every minimize
   const double dmax = 2.0 * largest_circumradius();
-  if (rotate && update->whichflag == 2) update->minimize->request(this, 3, rotmax * dmax);
+  // (the POLYHEDRON min styles turn orientations themselves)
+  if (rotate && update->whichflag == 2 && !dynamic_cast<MinPolyhedron *>(update->minimize))
+    update->minimize->request(this, 3, rotmax * dmax);
   check_run_settings(dmax);
 }
 
@@ -428,6 +455,58 @@ void PairPolyhedronOverlap::min_x_set(int /*ignore*/)
 double PairPolyhedronOverlap::memory_usage()
 {
   return Pair::memory_usage() + 6.0 * nmax_min * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   12 x 12 blocks of every overlapping pair, by central differences of the
+   exact pair gradient, in (x, D theta) of both; a pair with a ghost partner
+   is on both ranks without newton_pair and counts half on each, as its
+   energy does. Without rotations only the centroid blocks are computed.
+------------------------------------------------------------------------- */
+
+int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets)
+{
+  triplets.clear();
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  PolyGeom::Matrix12 block;
+  int pairs = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const PolyGeom::Pose pose_i = pose(i);
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const Vec3 del = pose_i.x - Vec3(atom->x[j][0], atom->x[j][1], atom->x[j][2]);
+      if (del.squaredNorm() >= cutsq[type[i]][type[j]]) continue;
+      const PolyGeom::PairEnergyLaw law{modulus[type[i]][type[j]], exponent};
+      bool touching = false;
+      try {
+        touching = pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]), pose(j), law, block,
+                                        rotate != 0);
+      } catch (std::exception &e) {
+        error->one(FLERR, "Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
+      }
+      if (!touching) continue;
+      pairs++;
+      const double weight = (force->newton_pair || j < nlocal) ? 1.0 : 0.5;
+      const int atoms[2] = {i, j};
+      for (int r = 0; r < 12; r++) {
+        const int ra = atoms[r / 6], rk = r % 6;
+        const double rscale = rk < 3 ? 1.0 : 1.0 / diameter(ra);
+        for (int c = 0; c < 12; c++) {
+          const int ca = atoms[c / 6], ck = c % 6;
+          const double value = block(r, c);
+          if (value == 0.0) continue;
+          triplets.push_back(6.0 * (double) (tag[ra] - 1) + rk);
+          triplets.push_back(6.0 * (double) (tag[ca] - 1) + ck);
+          triplets.push_back(weight * value * rscale * (ck < 3 ? 1.0 : 1.0 / diameter(ca)));
+        }
+      }
+    }
+  }
+  return pairs;
 }
 
 /* ----------------------------------------------------------------------

@@ -17,6 +17,7 @@ PairStyle(polyhedron/overlap,PairPolyhedronOverlap);
 #define LMP_PAIR_POLYHEDRON_OVERLAP_H
 
 #include "pair.h"
+#include "polyhedron_hessian.h"
 #include "polyhedron_overlap.h"
 
 #include <string>
@@ -62,6 +63,21 @@ class PairPolyhedronOverlap : public Pair {
   // every touching pair once across all ranks (each rank lists its share)
   void collect_contacts(std::vector<PolyhedronContact> &);
   double energy_exponent() const { return exponent; }
+  bool rotates() const { return rotate != 0; }
+  double diameter(int i) const;
+  // |F_i|^2 + |torque_i / D_i|^2: the squared energy gradient of particle i in the minimizer's metric
+  double gradient_sqr(int i) const;
+  // this rank's share of sum |F_ij| over touching pairs and of their number, from the last compute
+  double contact_force_sum() const { return force_sum; }
+  double contact_count() const { return touching; }
+  // this rank's largest overlap V / (V_i + V_j) in the last compute (0 when nothing touches)
+  double largest_overlap() const { return largest_reduced; }
+  // sqrt(mean over particles of gradient_sqr) / mean |F_ij| over touching pairs, from global sums:
+  // a scale-free equilibrium measure (0 when nothing touches: then there is no force at all)
+  static double relative_residual(double gradient_sqr_sum, double natoms, double force_sum, double touching);
+  // this rank's share of the Hessian of the energy in 6 coordinates per particle, (x, u = D theta),
+  // particle with ID t at 6 (t - 1): (row, column, value) triplets, flat; returns the pairs done
+  int hessian_triplets(std::vector<double> &triplets);
 
  protected:
   double exponent;      // m of E = Y V^m (V_i+V_j)^(1-m) / m
@@ -70,14 +86,16 @@ class PairPolyhedronOverlap : public Pair {
   double **modulus;     // Y per type pair
   class AtomVecPolyhedron *avec;
   PolyGeom::OverlapCalculator calculator;
+  PolyGeom::PairHessian pair_hessian;
 
+  double force_sum, touching;    // see contact_force_sum()
+  double largest_reduced;        // see largest_overlap()
   int nmax_min;                  // length of the minimizer arrays
   double *min_rot, *min_torque;  // rotation coordinate u = D phi and its force, 3 per atom
 
   void allocate();
   PolyGeom::Pose pose(int) const;
   bool overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov, unsigned want);
-  double diameter(int i) const;
   double largest_circumradius() const;
   void check_run_settings(double cutmax);
   void grow_min_arrays();

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -86,32 +87,123 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
   return fit;
 }
 
+namespace {
+
+  struct State {
+    double phi, energy, depth, z;
+  };
+
+  // the states with d <= fraction d_0 (d_0: depth of the highest-phi state), or the `least`
+  // shallowest ones if fewer
+  std::vector<State> window(const std::vector<State> &states, double fraction, std::size_t least)
+  {
+    std::vector<State> chosen;
+    for (const State &s : states)
+      if (s.depth <= fraction * states.front().depth) chosen.push_back(s);
+    if (chosen.size() >= least) return chosen;
+    if (states.size() <= least) return states;
+    std::vector<State> shallowest = states;
+    std::sort(shallowest.begin(), shallowest.end(), [](const State &a, const State &b) { return a.depth < b.depth; });
+    shallowest.resize(least);
+    return shallowest;
+  }
+
+  LineFit threshold_fit(const std::vector<State> &w)
+  {
+    std::vector<double> d, p;
+    for (const State &s : w) {
+      d.push_back(s.depth);
+      p.push_back(s.phi);
+    }
+    return fit_line(d, p);
+  }
+
+  // beta (energy) or Z_J (contacts) fits at a given phi_J: states at or below it are left out
+  LineFit energy_fit(const std::vector<State> &w, double phi_j)
+  {
+    std::vector<double> x, y;
+    for (const State &s : w)
+      if (s.phi > phi_j) {
+        x.push_back(std::log(s.phi - phi_j));
+        y.push_back(std::log(s.energy));
+      }
+    return fit_line(x, y);
+  }
+
+  LineFit contact_fit(const std::vector<State> &w, double phi_j)
+  {
+    std::vector<double> x, y;
+    for (const State &s : w)
+      if (s.phi > phi_j) {
+        x.push_back(std::sqrt(s.phi - phi_j));
+        y.push_back(s.z);
+      }
+    return fit_line(x, y);
+  }
+
+  // half-width of the fit's own interval and of the shift when phi_J moves by +-dphi, combined
+  template <class Fit, class Get>
+  double propagated(const std::vector<State> &w, double phi_j, double dphi, double own, Fit fit, Get get)
+  {
+    const double centre = get(fit(w, phi_j));
+    double shift = 0.0;
+    for (double sign : {-1.0, 1.0}) {
+      const LineFit moved = fit(w, phi_j + sign * dphi);
+      if (moved.valid()) shift = std::max(shift, std::abs(get(moved) - centre));
+    }
+    return std::sqrt(own * own + shift * shift);
+  }
+
+}    // namespace
+
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
                        const std::vector<double> &depth, const std::vector<double> &z)
 {
+  constexpr double WINDOW = 0.25, WIDER = 0.5, NARROWER = 0.125;
+  constexpr std::size_t LEAST = 4;
   JammingFit fit;
-  std::vector<double> d, p;
+  std::vector<State> states;
   for (std::size_t k = 0; k < phi.size(); ++k)
-    if (depth[k] > 0.0) {
-      d.push_back(depth[k]);
-      p.push_back(phi[k]);
-    }
-  fit.threshold = fit_line(d, p);
-  if (!fit.threshold.valid()) return fit;
+    if (depth[k] > 0.0 && energy[k] > 0.0) states.push_back({phi[k], energy[k], depth[k], z[k]});
+  if (states.empty()) return fit;
+  std::sort(states.begin(), states.end(), [](const State &a, const State &b) { return a.phi > b.phi; });
 
-  const double phi_j = fit.threshold.intercept;
-  std::vector<double> log_dphi, log_e, sqrt_dphi, zs;
-  for (std::size_t k = 0; k < phi.size(); ++k) {
-    if (depth[k] <= 0.0 || phi[k] <= phi_j) continue;
-    sqrt_dphi.push_back(std::sqrt(phi[k] - phi_j));
-    zs.push_back(z[k]);
-    if (energy[k] > 0.0) {
-      log_dphi.push_back(std::log(phi[k] - phi_j));
-      log_e.push_back(std::log(energy[k]));
-    }
+  const std::vector<State> w = window(states, WINDOW, LEAST);
+  fit.threshold = threshold_fit(w);
+  if (!fit.threshold.valid()) return fit;
+  fit.phi_low = w.back().phi;
+  fit.phi_high = w.front().phi;
+  for (const State &s : w) {
+    fit.phi_low = std::min(fit.phi_low, s.phi);
+    fit.phi_high = std::max(fit.phi_high, s.phi);
   }
-  fit.energy = fit_line(log_dphi, log_e);
-  fit.contacts = fit_line(sqrt_dphi, zs);
+
+  fit.phi_j = fit.threshold.intercept;
+  for (double other : {WIDER, NARROWER}) {
+    const std::vector<State> v = window(states, other, LEAST);
+    const LineFit moved = threshold_fit(v);
+    if (moved.valid()) fit.window_spread = std::max(fit.window_spread, std::abs(moved.intercept - fit.phi_j));
+  }
+  fit.phi_j_ci95 = std::max(fit.threshold.intercept_ci95, fit.window_spread);
+  // every state here has contacts and E > 0 in equilibrium: jammed, so phi_J is not above it
+  const double lowest = states.back().phi;
+  if (fit.phi_j > lowest) {
+    fit.phi_j = lowest;
+    fit.bounded = true;
+  }
+
+  fit.energy = energy_fit(w, fit.phi_j);
+  fit.contacts = contact_fit(w, fit.phi_j);
+  if (fit.energy.valid()) {
+    fit.beta = fit.energy.slope;
+    fit.beta_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.energy.slope_ci95, energy_fit,
+                               [](const LineFit &l) { return l.slope; });
+  }
+  if (fit.contacts.valid()) {
+    fit.z_j = fit.contacts.intercept;
+    fit.z_j_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.contacts.intercept_ci95, contact_fit,
+                              [](const LineFit &l) { return l.intercept; });
+  }
   return fit;
 }
 

@@ -5,7 +5,20 @@
    Least-squares fits of the jamming analysis (Smith, Alam & Fisher 2010,
    Appendix D): phi_J as the intercept of phi against contact depth d, the
    energy exponent beta of E ~ (phi - phi_J)^beta, and Z_J of
-   Z = Z_J + a (phi - phi_J)^(1/2).
+   Z = Z_J + a (phi - phi_J)^(1/2), over the near-jamming states only:
+
+   - window: the states with contact depth d <= d_0 / 4 (d_0: depth of the
+     highest-phi state, the accepted consolidated one; d falls linearly to
+     0 at phi_J whatever beta is), or the 4 shallowest states if fewer;
+   - phi_J: intercept of phi = phi_J + s d over the window; its interval is
+     the larger of Student's t interval and the change of phi_J when the
+     window is d <= d_0 / 2 or d <= d_0 / 8 instead (curvature of phi(d)
+     shows up there); phi_J never exceeds the lowest phi given (every
+     state given has contacts and E > 0 in equilibrium, so it is jammed):
+     a fit above it is set to it and marked bounded;
+   - beta and Z_J: fits with that phi_J; their intervals add (in
+     quadrature) the change of the estimate when phi_J moves by its own
+     interval.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_FIT_H
@@ -32,10 +45,15 @@ struct JammingFit {
   LineFit threshold;    // phi = phi_J + a d: intercept is phi_J
   LineFit energy;       // log E = log c + beta log(phi - phi_J): slope is beta
   LineFit contacts;     // Z = Z_J + a (phi - phi_J)^(1/2): intercept is Z_J
+  // the estimates and their total 95% half-widths (see the header)
+  double phi_j = 0.0, phi_j_ci95 = 0.0, beta = 0.0, beta_ci95 = 0.0, z_j = 0.0, z_j_ci95 = 0.0;
+  double window_spread = 0.0;       // largest change of phi_J under the other window thresholds
+  double phi_low = 0.0, phi_high = 0.0;    // phi range of the window
+  bool bounded = false;             // phi_J was above the lowest phi given and was set to it
 };
 
-// Fits over the states of an expansion (phi, mean energy per particle, mean contact depth,
-// contact number); states without contacts are left out.
+// Fits over the equilibrium states of an expansion (phi, mean energy per particle, mean contact
+// depth, contact number); states without contacts or energy are left out.
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
                        const std::vector<double> &depth, const std::vector<double> &z);
 

@@ -37,8 +37,10 @@ class JamProtocol {
   JamStage stage() const { return stage_; }
   // volumetric strain dV/V to apply before the next relaxation (0 before the first)
   double pending_strain() const { return pending_; }
-  // consolidation relaxations may stop as soon as E falls below this (criterion 1)
-  double halt_energy() const { return stage_ == JamStage::CONSOLIDATE ? 0.25 * par_.target : 0.0; }
+  // a relaxation may stop as soon as E falls below this: in consolidation (criterion 1) the box is
+  // compressed further, in expansion the floor ends the protocol (an unjammed state decays to E = 0
+  // and no relative criterion ends that decay)
+  double halt_energy() const { return stage_ == JamStage::CONSOLIDATE ? 0.25 * par_.target : par_.floor; }
   int steps() const { return steps_; }
   bool consolidated() const { return consolidated_; }
   const JamParameters &parameters() const { return par_; }

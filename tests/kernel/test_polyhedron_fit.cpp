@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace PolyGeom;
@@ -61,8 +62,69 @@ TEST(PolyhedronFit, SyntheticExpansionRecoversThresholdExponentAndContactNumber)
   d.push_back(0.0);
   z.push_back(0.0);
   const JammingFit fit = fit_jamming(phi, e, d, z);
-  EXPECT_NEAR(fit.threshold.intercept, 0.62, 1e-12);
-  EXPECT_EQ(fit.threshold.points, 12);
-  EXPECT_NEAR(fit.energy.slope, 6.0, 1e-9);
-  EXPECT_NEAR(fit.contacts.intercept, 8.6, 1e-9);
+  EXPECT_NEAR(fit.phi_j, 0.62, 1e-12);
+  EXPECT_EQ(fit.threshold.points, 4);    // d <= d_0 / 4 holds 3 states: the 4 shallowest
+  EXPECT_NEAR(fit.beta, 6.0, 1e-9);
+  EXPECT_NEAR(fit.z_j, 8.6, 1e-9);
+  EXPECT_FALSE(fit.bounded);
+}
+
+namespace {
+
+// An expansion towards phi_J = 0.62 the way the protocol approaches it (phi - phi_J shrinking
+// geometrically), with a curved phi(d), scatter in E, d and Z, and the given exponent.
+void noisy_expansion(std::mt19937_64 &rng, double beta, std::vector<double> &phi, std::vector<double> &e,
+                     std::vector<double> &d, std::vector<double> &z)
+{
+  std::normal_distribution<double> n;
+  phi.clear();
+  e.clear();
+  d.clear();
+  z.clear();
+  for (int k = 0; k < 14; ++k) {
+    const double x = 0.12 * std::pow(0.72, k);
+    phi.push_back(0.62 + x);
+    e.push_back(5.0 * std::pow(x, beta) * std::exp(0.05 * n(rng)));
+    d.push_back((0.25 * x + 0.8 * x * x) * (1.0 + 0.01 * n(rng)));
+    z.push_back(8.6 + 4.0 * std::sqrt(x) + 0.05 * n(rng));
+  }
+}
+
+}    // namespace
+
+TEST(PolyhedronFit, IntervalsCoverTheTruthInNoisyCurvedExpansions)
+{
+  for (double beta : {2.0, 6.0}) {
+    std::mt19937_64 rng(2718 + (int) beta);
+    int phi_covered = 0, beta_covered = 0, z_covered = 0;
+    double widest = 0.0;
+    const int replicas = 200;
+    for (int r = 0; r < replicas; ++r) {
+      std::vector<double> phi, e, d, z;
+      noisy_expansion(rng, beta, phi, e, d, z);
+      const JammingFit fit = fit_jamming(phi, e, d, z);
+      ASSERT_TRUE(fit.energy.valid());
+      phi_covered += std::abs(fit.phi_j - 0.62) <= fit.phi_j_ci95;
+      beta_covered += std::abs(fit.beta - beta) <= fit.beta_ci95;
+      z_covered += std::abs(fit.z_j - 8.6) <= fit.z_j_ci95;
+      widest = std::max(widest, fit.phi_j_ci95);
+    }
+    EXPECT_GE(phi_covered, 0.9 * replicas) << "beta " << beta;
+    EXPECT_GE(beta_covered, 0.9 * replicas) << "beta " << beta;
+    EXPECT_GE(z_covered, 0.9 * replicas) << "beta " << beta;
+    EXPECT_LT(widest, 0.01) << "intervals must stay informative";
+    std::printf("beta %.0f: phi_J covered %d, beta %d, Z_J %d of %d; widest phi_J interval %.2e\n", beta, phi_covered,
+                beta_covered, z_covered, replicas, widest);
+  }
+}
+
+TEST(PolyhedronFit, ThresholdNeverAboveTheLowestJammedState)
+{
+  // the shallow states extrapolate to 0.65, but a jammed state (E > 0, deep contacts, e.g. a
+  // rearranged packing) sits at 0.645: phi_J cannot be above it
+  const std::vector<double> phi = {0.70, 0.68, 0.66, 0.655, 0.6525, 0.645}, d = {0.04, 0.012, 0.004, 0.002, 0.001, 0.03};
+  const std::vector<double> e = {1e-5, 1e-7, 1e-8, 5e-9, 2e-9, 1e-6}, z(6, 9.0);
+  const JammingFit fit = fit_jamming(phi, e, d, z);
+  EXPECT_TRUE(fit.bounded);
+  EXPECT_EQ(fit.phi_j, 0.645);
 }

@@ -28,7 +28,9 @@ class LammpsTest : public ::testing::Test {
     char cwd[4096];
     ASSERT_NE(getcwd(cwd, sizeof(cwd)), nullptr);
     home = cwd;
-    const std::string dir = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::string dir = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    for (char &c : dir)
+      if (c == '/') c = '_';    // parameterized tests are named Test/Param
     mkdir(dir.c_str(), 0755);
     ASSERT_EQ(chdir(dir.c_str()), 0);
     start();

@@ -30,6 +30,7 @@ class FixJamTest : public LammpsTest {
     command("orient_polyhedra all random 54321");
     command("pair_style polyhedron/overlap 2.0");
     command("pair_coeff * * 1.0");
+    command("min_style polyhedron/newton");
   }
 
   // 2x2x2 aligned cubes at spacing 1.01 (contact depth d the same everywhere, phi = 1/(1-d)^3)
@@ -99,6 +100,7 @@ TEST_F(FixJamTest, ResumingFromARestartEndsWhereAnUninterruptedRunEnds)
 
   start();
   command("read_restart jam.restart");
+  command("min_style polyhedron/newton");    // restart files do not keep the min style
   command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
   ASSERT_EQ(jam_fix()->history.size(), 70u);
   command("jam protocol");

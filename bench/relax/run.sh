@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Relaxation benchmark: the same near-jamming states relaxed by min_style cg (line forcezero),
+# polyhedron/fire and polyhedron/newton, back to back on one machine, one rank.
+# usage: bench/relax/run.sh OUT_DIR [shape:N ...]   (default: the five solids at N = 25, tetrahedron:100)
+# For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
+# the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
+# states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
+# Writes OUT_DIR/relax.csv (one row per relaxation) and OUT_DIR/trace/*.log (thermo traces).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+lmp=$repo/build/lmp
+out=$(mkdir -p "$1" && cd "$1" && pwd)
+shift
+systems=("$@")
+[ ${#systems[@]} -eq 0 ] && systems=(tetrahedron:25 cube:25 octahedron:25 dodecahedron:25 icosahedron:25 tetrahedron:100)
+mkdir -p "$out/trace"
+csv=$out/relax.csv
+[ -f "$csv" ] || echo "system,N,step,style,evaluations,iterations,wall_s,energy,residual,residual_floor,stop" > "$csv"
+
+# evaluations cap per relaxation, so that FIRE's and CG's slow tails end in bounded time
+cap_for() { echo $(( 2500000 / $1 )); }
+
+for system in "${systems[@]}"; do
+  shape=${system%%:*} n=${system##*:}
+  dir=$out/$shape-$n
+  mkdir -p "$dir"
+  [ -f "$dir/jam.json" ] || "$lmp" -in "$here/in.snapshots" -var shape "$shape" -var N "$n" -var dir "$dir" \
+    -var potentials "$repo/potentials" -log "$dir/log.snapshots" -screen none
+  # steps to benchmark: the consolidated state's relaxation and the last two equilibrium expansion states
+  steps=$(/usr/bin/python3 - "$dir/jam.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+expand = [r for r in rows if r["stage"] == "expand"]
+good = [r for r in expand if r["equilibrium"] == "1" and float(r["energy"]) > 0]
+chosen = [expand[0]] + good[-2:]
+for r in chosen:
+    step = int(r["step"])
+    before = next(p for p in rows if int(p["step"]) == step - 1)
+    print(step, (float(before["phi"]) / float(r["phi"])) ** (1 / 3))
+PY
+)
+  while read -r step scale; do
+    snapshot=$dir/state.$((step - 1)).restart
+    for style in cg polyhedron/fire polyhedron/newton; do
+      tag=$shape-$n-$step-${style##*/}
+      grep -q "^$shape,$n,$step,${style##*/}," "$csv" && continue
+      case $style in
+        cg) etol=1e-12 ftol=0 every=10 ;;
+        polyhedron/fire) etol=0 ftol=1e-10 every=100 ;;
+        polyhedron/newton) etol=1e-12 ftol=1e-10 every=1 ;;
+      esac
+      "$lmp" -in "$here/in.relax" -var snapshot "$snapshot" -var scale "$scale" -var style "$style" -var dt 0.1 \
+        -var etol $etol -var ftol $ftol -var maxeval "$(cap_for "$n")" -var every $every \
+        -log "$out/trace/$tag.log" -screen none
+      /usr/bin/python3 - "$out/trace/$tag.log" "$shape,$n,$step,${style##*/}" >> "$csv" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", text).group(1))
+iters, evals = re.search(r"Iterations, force evaluations = (\d+) (\d+)", text).groups()
+stop = re.search(r"Stopping criterion = (.*)", text).group(1).strip().replace(",", ";")
+energy, residual = re.search(r"RELAXED energy (\S+) residual (\S+)", text).groups()
+floor = re.search(r"residual floor of double-precision coordinates (\S+)", text)
+print(f"{sys.argv[2]},{evals},{iters},{loop},{energy},{residual},{floor.group(1) if floor else ''},{stop}")
+PY
+    done
+  done <<< "$steps"
+done
+echo "wrote $csv"

@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   Steve Plimpton, sjplimp@sandia.gov
+
+   This file is part of the POLYHEDRON package, distributed under the
+   GNU General Public License (the same license as LAMMPS).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MIN_POLYHEDRON_H
+#define LMP_MIN_POLYHEDRON_H
+
+#include "min.h"
+
+namespace LAMMPS_NS {
+
+// What the POLYHEDRON minimizers share: they move centroids and orientations themselves
+// (q <- exp(theta) q at the current orientation, u = D theta as the coordinate, D the
+// bounding-sphere diameter, torque / D its force), measure forces with torques, and stop when
+// every criterion given holds: the paper's relative energy change D_E = |E_k - E_(k-1)| / E_(k-1)
+// below etol (if etol > 0) and the force-and-torque residual relative to the mean contact force
+// below ftol (if ftol > 0). LAMMPS's own styles stop at the first criterion that holds.
+class MinPolyhedron : public Min {
+ public:
+  MinPolyhedron(class LAMMPS *);
+  void init() override;
+  double fnorm_sqr() override;
+  double fnorm_inf() override;
+  double fnorm_max() override;
+  // the relative residual that double-precision coordinates allow at the final state (0: not estimated)
+  double residual_floor() const { return floor_estimate; }
+
+ protected:
+  class PairPolyhedronOverlap *pair;
+  double floor_estimate;
+
+  void rotate_by(int i, const double *rate, double step);
+  // global sums of |gradient|^2 and of the contact forces, and the relative residual from them
+  double relative_residual();
+  // the stopping test after a step that went from energy `before` to `after`; a residual below
+  // `floor` (what the coordinates' precision allows) counts as below ftol
+  bool converged(double before, double after, double residual, double floor = 0.0) const;
+  int converged_code() const;
+  // every overlap V / (V_i + V_j) is below DBL_EPSILON: the energy is zero to precision
+  bool overlaps_below_precision();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

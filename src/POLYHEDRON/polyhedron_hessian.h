@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   POLYHEDRON package for LAMMPS: soft frictionless rigid convex polyhedra.
+   Geometry kernel (plain C++17 + Eigen, no LAMMPS types).
+
+   Gradient and Hessian of one pair's energy E = Y Vs (V/Vs)^m / m
+   (Vs = V_A + V_B) in the 12 coordinates (x_A, theta_A, x_B, theta_B),
+   theta a space-frame rotation applied as q <- exp(theta) q at the current
+   orientation. The Hessian is central differences of the exact gradient;
+   its symmetric part is the Hessian of E in that chart (the antisymmetric
+   part of the difference quotient, (1/2)[dE/dtheta]x, comes from the chart
+   moving with the orientation).
+------------------------------------------------------------------------- */
+
+#ifndef POLYHEDRON_HESSIAN_H
+#define POLYHEDRON_HESSIAN_H
+
+#include "polyhedron_overlap.h"
+
+#include <Eigen/Core>
+
+namespace PolyGeom {
+
+using Vector12 = Eigen::Matrix<double, 12, 1>;
+using Matrix12 = Eigen::Matrix<double, 12, 12>;
+
+struct PairEnergyLaw {
+  double modulus = 1.0;     // Y
+  double exponent = 2.0;    // m
+  double energy(double volume, double volume_sum) const;
+  double derivative(double volume, double volume_sum) const;    // dE/dV
+};
+
+class PairHessian {
+ public:
+  // dE/d(x_A, theta_A, x_B, theta_B) (without rotations the theta parts are zero); false (and
+  // zero) when A and B do not overlap
+  bool gradient(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
+                const PairEnergyLaw &law, Vector12 &g, bool rotations = true);
+
+  // symmetric Hessian by central differences with a step of 1e-4 of the contact depth in x
+  // (over the sum of circumradii in theta); false when A and B do not overlap. Without
+  // rotations only the centroid rows and columns are computed (the others are zero).
+  bool hessian(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
+               const PairEnergyLaw &law, Matrix12 &hess, bool rotations = true);
+
+ private:
+  OverlapCalculator calculator_;
+  Overlap overlap_;
+};
+
+// p moved by s along coordinate k (0-2: x, 3-5: theta)
+Pose perturbed(const Pose &p, int k, double s);
+
+}    // namespace PolyGeom
+
+#endif

@@ -1,0 +1,200 @@
+// min_style polyhedron/newton and polyhedron/fire: relaxations with known answers (separating
+// cubes, a rotated cube between held neighbours, a perturbed open crystal to E = 0, a compressed
+// crystal to the same minimum as CG), frozen rotations, and what each refuses.
+#include "lammps_fixture.h"
+
+#include "force.h"
+#include "min.h"
+#include "pair.h"
+#include "update.h"
+#include "variable.h"
+
+#include <gmock/gmock.h>
+
+#include <cmath>
+
+using ::testing::HasSubstr;
+
+namespace {
+
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/fire"};
+
+}    // namespace
+
+class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<const char *> {
+ protected:
+  void cubes_in_box(double side)
+  {
+    command("units lj");
+    command("atom_style polyhedron " + library() + " cube");
+    command("atom_modify map array");
+    command(fmt::format("region box block 0 {0} 0 {0} 0 {0}", side));
+    command("create_box 1 box");
+  }
+
+  void cube_pair_style()
+  {
+    command("pair_style polyhedron/overlap 2.0");
+    command("pair_coeff * * 1.0");
+    command("thermo_modify norm no");
+    command("timestep 0.1");
+    command(std::string("min_style ") + GetParam());
+  }
+
+  // simple cubic crystal of aligned unit cubes with the given spacing, n^3 of them
+  void cube_crystal(int n, double spacing)
+  {
+    command("units lj");
+    command("atom_style polyhedron " + library() + " cube");
+    command("atom_modify map array");
+    command(fmt::format("lattice sc {}", 1.0 / std::pow(spacing, 3)));
+    command(fmt::format("region box block 0 {0} 0 {0} 0 {0}", n));
+    command("create_box 1 box");
+    command("create_atoms 1 box");
+  }
+
+  double energy()
+  {
+    command("run 0 post no");
+    double e = lmp->force->pair->eng_vdwl, total = 0.0;
+    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return total;
+  }
+
+  double residual()
+  {
+    command("compute res all polyhedron/fnorm relative");
+    command("variable res equal c_res");
+    command("run 0 post no");
+    const double r = lmp->input->variable->compute_equal("v_res");
+    command("uncompute res");
+    return r;
+  }
+
+  int stop_condition() const { return lmp->update->minimize->stop_condition; }
+  const double *x_of(int tag) { return lmp->atom->x[lmp->atom->map(tag)]; }
+  const double *q_of(int tag) { return lmp->atom->quat[lmp->atom->map(tag)]; }
+};
+
+TEST_P(MinPolyhedron, TwoOverlappingCubesSeparate)
+{
+  cubes_in_box(10.0);
+  command("create_atoms 1 single 5.0 5.0 5.0");
+  command("create_atoms 1 single 5.7 5.2 5.1");
+  command("set atom 2 quat 1 1 0 30");
+  cube_pair_style();
+  ASSERT_GT(energy(), 1e-3);
+  command("minimize 0 1e-10 100000 100000");
+  EXPECT_LT(energy(), 1e-14);
+}
+
+TEST_P(MinPolyhedron, RotatedCubeBetweenHeldNeighboursTurnsIntoTheGap)
+{
+  cubes_in_box(10.0);
+  command("create_atoms 1 single 3.99 5.0 5.0");    // gap 1.02 between the neighbours' faces
+  command("create_atoms 1 single 5.0 5.0 5.0");
+  command("create_atoms 1 single 6.01 5.0 5.0");
+  command("set atom 2 quat 0 0 1 25");
+  command("group held id 1 3");
+  command("fix hold held setforce 0.0 0.0 0.0");
+  cube_pair_style();
+  ASSERT_GT(energy(), 1e-4);
+  if (std::string(GetParam()) == "polyhedron/newton") {
+    // its steps come from the pair Hessian, which knows nothing of the held neighbours
+    EXPECT_THAT(error_of("minimize 0 1e-10 1000 1000"), HasSubstr("cannot honour fix hold (setforce)"));
+    return;
+  }
+  command("minimize 0 1e-10 1000000 1000000");
+  EXPECT_LT(energy(), 1e-14);
+  EXPECT_EQ(x_of(1)[0], 3.99);
+  EXPECT_EQ(x_of(3)[0], 6.01);
+}
+
+TEST_P(MinPolyhedron, PerturbedOpenCrystalRelaxesToZeroEnergy)
+{
+  cube_crystal(3, 1.02);
+  command("displace_atoms all random 0.04 0.04 0.04 2468");
+  command("orient_polyhedra all perturb 0.08 1357");
+  cube_pair_style();
+  ASSERT_GT(energy(), 1e-6);
+  command("minimize 0 1e-10 100000 100000");
+  EXPECT_LT(energy(), 1e-14);
+  // Newton goes on until the overlaps are below the volumes' rounding (FIRE crawls there)
+  if (std::string(GetParam()) == "polyhedron/newton") EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::ZEROFORCE);
+}
+
+TEST_P(MinPolyhedron, CompressedCrystalReachesTheMinimumCGFinds)
+{
+  // spacing 0.98: every neighbour pair overlaps face to face, a minimum with E > 0
+  cube_crystal(3, 0.98);
+  command("displace_atoms all random 0.01 0.01 0.01 4321");
+  command("orient_polyhedra all perturb 0.02 8765");
+  command("write_restart crystal.restart");
+  cube_pair_style();
+  command("minimize 0 1e-10 100000 1000000");
+  const double ours = energy(), ours_residual = residual();
+  EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::FTOL);
+  EXPECT_LT(ours_residual, 1e-10);
+
+  command("clear");
+  command("read_restart crystal.restart");
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  command("min_style cg");
+  command("min_modify line forcezero");
+  command("minimize 0 1e-14 20000 200000");
+  const double cg = energy();
+  // the same minimum, or a lower one where CG stopped early; never a higher one
+  EXPECT_LT(ours, cg * (1.0 + 1e-10)) << "CG " << cg;
+  EXPECT_GT(ours, 0.9 * cg) << "CG " << cg;
+}
+
+TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
+{
+  cube_crystal(2, 0.98);
+  command("displace_atoms all random 0.01 0.01 0.01 4321");
+  command("orient_polyhedra all perturb 0.05 8765");
+  command("pair_style polyhedron/overlap 2.0 rotate no");
+  command("pair_coeff * * 1.0");
+  command("timestep 0.1");
+  command(std::string("min_style ") + GetParam());
+  std::vector<std::array<double, 4>> before;
+  for (int t = 1; t <= 8; t++) before.push_back({q_of(t)[0], q_of(t)[1], q_of(t)[2], q_of(t)[3]});
+  const double start = energy();
+  command("minimize 0 1e-10 100000 1000000");
+  EXPECT_LT(energy(), start);
+  for (int t = 1; t <= 8; t++)
+    for (int k = 0; k < 4; k++) EXPECT_EQ(q_of(t)[k], before[t - 1][k]);
+}
+
+TEST_P(MinPolyhedron, Refusals)
+{
+  cubes_in_box(10.0);
+  command("create_atoms 1 single 5.0 5.0 5.0");
+  command("create_atoms 1 single 5.9 5.0 5.0");
+  command(std::string("min_style ") + GetParam());
+  command("pair_style zero 3.0");
+  command("pair_coeff * *");
+  EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("pair_style polyhedron/overlap"));
+  cube_pair_style();
+  command("min_modify norm max");
+  EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("min_modify norm two"));
+  command("min_modify norm two");
+  if (std::string(GetParam()) == "polyhedron/newton") {
+    command("fix hold all setforce 0.0 0.0 0.0");
+    EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("cannot honour fix hold (setforce)"));
+    command("unfix hold");
+    command("create_atoms 1 single 2.0 2.0 2.0");
+    command("group second id 2");
+    command("delete_atoms group second compress no");
+    EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("needs IDs 1 to N"));
+  } else {
+    command("min_modify integrator verlet");
+    EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("eulerimplicit only"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES),
+                         [](const ::testing::TestParamInfo<const char *> &info) {
+                           return std::string(info.param).substr(11);
+                         });
