@@ -5,7 +5,8 @@
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
-# Writes OUT_DIR/relax.csv (one row per relaxation) and OUT_DIR/trace/*.log (thermo traces).
+# Writes OUT_DIR/trace/*.log (thermo traces), then table.py: OUT_DIR/relax.csv, relax.md, relax.png.
+# Started again it skips the relaxations already done.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -15,8 +16,6 @@ shift
 systems=("$@")
 [ ${#systems[@]} -eq 0 ] && systems=(tetrahedron:25 cube:25 octahedron:25 dodecahedron:25 icosahedron:25 tetrahedron:100)
 mkdir -p "$out/trace"
-csv=$out/relax.csv
-[ -f "$csv" ] || echo "system,N,step,style,evaluations,iterations,wall_s,energy,residual,residual_floor,stop" > "$csv"
 
 # evaluations cap per relaxation, so that FIRE's and CG's slow tails end in bounded time
 cap_for() { echo $(( 2500000 / $1 )); }
@@ -44,7 +43,7 @@ PY
     snapshot=$dir/state.$((step - 1)).restart
     for style in cg polyhedron/fire polyhedron/newton; do
       tag=$shape-$n-$step-${style##*/}
-      grep -q "^$shape,$n,$step,${style##*/}," "$csv" && continue
+      [ -f "$out/trace/$tag.log" ] && grep -q "^RELAXED" "$out/trace/$tag.log" && continue
       case $style in
         cg) etol=1e-12 ftol=0 every=10 ;;
         polyhedron/fire) etol=0 ftol=1e-10 every=100 ;;
@@ -53,17 +52,7 @@ PY
       "$lmp" -in "$here/in.relax" -var snapshot "$snapshot" -var scale "$scale" -var style "$style" -var dt 0.1 \
         -var etol $etol -var ftol $ftol -var maxeval "$(cap_for "$n")" -var every $every \
         -log "$out/trace/$tag.log" -screen none
-      /usr/bin/python3 - "$out/trace/$tag.log" "$shape,$n,$step,${style##*/}" >> "$csv" <<'PY'
-import re, sys
-text = open(sys.argv[1]).read()
-loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", text).group(1))
-iters, evals = re.search(r"Iterations, force evaluations = (\d+) (\d+)", text).groups()
-stop = re.search(r"Stopping criterion = (.*)", text).group(1).strip().replace(",", ";")
-energy, residual = re.search(r"RELAXED energy (\S+) residual (\S+)", text).groups()
-floor = re.search(r"residual floor of double-precision coordinates (\S+)", text)
-print(f"{sys.argv[2]},{evals},{iters},{loop},{energy},{residual},{floor.group(1) if floor else ''},{stop}")
-PY
     done
   done <<< "$steps"
 done
-echo "wrote $csv"
+/usr/bin/python3 "$here/table.py" "$out"

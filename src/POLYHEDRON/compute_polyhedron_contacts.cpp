@@ -10,18 +10,23 @@
 #include "compute_polyhedron_contacts.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "pair_polyhedron_overlap.h"
 #include "update.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 using namespace LAMMPS_NS;
 
 // vector: Z, Z per topology (vertex-face, edge-edge, edge-face, face-face, other),
-// largest V / min(V_i, V_j), mean contact depth, number of contacts
-static constexpr int NVALUES = 9;
+// largest V / min(V_i, V_j), mean contact depth, number of contacts, Z without rattlers, rattlers
+static constexpr int NVALUES = 11;
+// a particle with fewer contacts than this (counting only non-rattlers) is a rattler
+static constexpr int RATTLER_CONTACTS = 4;
 
 /* ---------------------------------------------------------------------- */
 
@@ -77,4 +82,63 @@ void ComputePolyhedronContacts::compute_vector()
   vector[6] = vmax_all;
   vector[7] = total[0] > 0.0 ? total[6] / total[0] : 0.0;
   vector[8] = total[0];
+  backbone_contacts(contacts, vector[9], vector[10]);
+}
+
+/* ----------------------------------------------------------------------
+   rattlers removed one after another until every particle left has at
+   least RATTLER_CONTACTS contacts with the others left; z: 2 contacts /
+   particles among those (rank 0 prunes the gathered contact graph)
+------------------------------------------------------------------------- */
+
+void ComputePolyhedronContacts::backbone_contacts(const std::vector<PolyhedronContact> &contacts, double &z,
+                                                  double &rattlers)
+{
+  std::vector<tagint> mine;
+  for (const auto &c : contacts) {
+    mine.push_back(c.tag_i);
+    mine.push_back(c.tag_j);
+  }
+  const int count = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<tagint> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+    all.resize((size_t) offsets.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), count, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT, 0,
+              world);
+  double result[2] = {0.0, 0.0};
+  if (comm->me == 0) {
+    std::map<tagint, int> degree;
+    for (tagint t : all) degree[t]++;
+    std::set<tagint> removed;
+    bool pruned = true;
+    while (pruned) {
+      pruned = false;
+      for (auto &[tag, d] : degree)
+        if (!removed.count(tag) && d < RATTLER_CONTACTS) {
+          removed.insert(tag);
+          pruned = true;
+        }
+      if (!pruned) break;
+      for (auto &[tag, d] : degree) d = 0;
+      for (size_t n = 0; n + 1 < all.size(); n += 2)
+        if (!removed.count(all[n]) && !removed.count(all[n + 1])) {
+          degree[all[n]]++;
+          degree[all[n + 1]]++;
+        }
+    }
+    double kept_contacts = 0.0;
+    for (auto &[tag, d] : degree)
+      if (!removed.count(tag)) kept_contacts += d;
+    // particles without any contact are rattlers too
+    const double particles = (double) degree.size() - (double) removed.size();
+    result[0] = particles > 0.0 ? kept_contacts / particles : 0.0;
+    result[1] = (double) atom->natoms - particles;
+  }
+  MPI_Bcast(result, 2, MPI_DOUBLE, 0, world);
+  z = result[0];
+  rattlers = result[1];
 }

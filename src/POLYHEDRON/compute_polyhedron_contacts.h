@@ -18,6 +18,8 @@ ComputeStyle(polyhedron/contacts,ComputePolyhedronContacts);
 
 #include "compute.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class ComputePolyhedronContacts : public Compute {
@@ -29,6 +31,7 @@ class ComputePolyhedronContacts : public Compute {
 
  private:
   class PairPolyhedronOverlap *pair;
+  void backbone_contacts(const std::vector<struct PolyhedronContact> &, double &z, double &rattlers);
 };
 
 }    // namespace LAMMPS_NS

@@ -21,7 +21,7 @@
 using namespace LAMMPS_NS;
 
 static const char *STAGE_NAMES[] = {"consolidate", "expand", "done"};
-static constexpr int RECORD_DOUBLES = 17;
+static constexpr int RECORD_DOUBLES = 20;
 // first value of the restart block; older blocks began with the (positive) target energy
 static constexpr double RESTART_FORMAT = -2.0;
 // relative residual that ends a relaxation with the POLYHEDRON min styles, unless given
@@ -74,6 +74,11 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "etol_expand") == 0) etol_expand = positive("etol_expand");
     else if (strcmp(key, "ftol") == 0) ftol = positive("ftol");
     else if (strcmp(key, "maxsteps") == 0) par.max_steps = (int) positive("maxsteps");
+    else if (strcmp(key, "backoff") == 0) {
+      par.backoff = utils::numeric(FLERR, value, false, lmp);
+      if (par.backoff != 0.0 && !(par.backoff > 1.0))
+        error->all(FLERR, "Fix jam: backoff must be 0 (never) or a factor > 1, not {}", value);
+    }
     else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
     else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
     else if (strcmp(key, "file") == 0) file = value;
@@ -94,15 +99,17 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
    the history, as one block of doubles
 ------------------------------------------------------------------------- */
 
-static const char *const PARAMETER_NAMES[] = {"target",      "strain", "gamma",   "floor",  "maxsteps",
-                                              "etol_consolidate", "etol_expand", "ftol", "maxiter", "maxeval"};
+static const char *const PARAMETER_NAMES[] = {"target",           "strain",      "gamma", "floor",   "maxsteps",
+                                              "etol_consolidate", "etol_expand", "ftol",  "maxiter", "maxeval",
+                                              "backoff"};
 static constexpr int NPARAMETERS = sizeof(PARAMETER_NAMES) / sizeof(PARAMETER_NAMES[0]);
 
 std::vector<double> FixJam::parameter_list() const
 {
   const auto &par = protocol.parameters();
-  return {par.target,       par.strain,  par.gamma, par.floor,         (double) par.max_steps,
-          etol_consolidate, etol_expand, ftol,      (double) maxiter, (double) maxeval};
+  return {par.target,       par.strain,  par.gamma, par.floor,        (double) par.max_steps,
+          etol_consolidate, etol_expand, ftol,      (double) maxiter, (double) maxeval,
+          par.backoff};
 }
 
 void FixJam::write_restart(FILE *fp)
@@ -118,7 +125,8 @@ void FixJam::write_restart(FILE *fp)
     const double row[RECORD_DOUBLES] = {(double) r.stage, (double) r.step, r.phi,      r.energy,      r.depth,
                                         r.z[0],           r.z[1],          r.z[2],     r.z[3],        r.z[4],
                                         r.z[5],           r.pressure,      r.iterations, r.evaluations, r.residual,
-                                        r.residual_floor, (double) r.stop};
+                                        r.residual_floor, (double) r.stop, r.z_backbone, r.rattlers,
+                                        r.undone ? 1.0 : 0.0};
     list.insert(list.end(), row, row + RECORD_DOUBLES);
   }
   if (comm->me == 0) {
@@ -155,8 +163,8 @@ void FixJam::restart(char *buf)
   for (int n = 0; n < nrecords; n++) {
     const double *row = list + nstate + 1 + n * RECORD_DOUBLES;
     history.push_back({(int) row[0], (int) row[1], row[2], row[3], row[4],
-                       {row[5], row[6], row[7], row[8], row[9], row[10]}, row[11], row[12], row[13], row[14],
-                       row[15], (int) row[16]});
+                       {row[5], row[6], row[7], row[8], row[9], row[10]}, row[17], row[18], row[11], row[12],
+                       row[13], row[14], row[15], (int) row[16], row[19] != 0.0});
   }
 }
 
@@ -172,15 +180,15 @@ std::string FixJam::restart_name() const
 
 /* ---------------------------------------------------------------------- */
 
-PolyGeom::JammingFit FixJam::fit() const
+PolyGeom::JammingFit FixJam::fit(bool backbone) const
 {
   std::vector<double> phi, e, d, z;
   for (const auto &r : history) {
-    if (r.stage != (int) PolyGeom::JamStage::EXPAND || !in_equilibrium(r)) continue;
+    if (r.stage != (int) PolyGeom::JamStage::EXPAND || r.undone || !in_equilibrium(r)) continue;
     phi.push_back(r.phi);
     e.push_back(r.energy);
     d.push_back(r.depth);
-    z.push_back(r.z[0]);
+    z.push_back(backbone ? r.z_backbone : r.z[0]);
   }
   return PolyGeom::fit_jamming(phi, e, d, z);
 }
@@ -192,21 +200,23 @@ void FixJam::write_history() const
   if (comm->me != 0) return;
   std::ofstream out(file + ".csv");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.csv", file);
-  out << "stage,step,phi,energy,depth,Z,Z_vertex_face,Z_edge_edge,Z_edge_face,Z_face_face,Z_other,pressure,"
-         "iterations,evaluations,residual,residual_floor,stop,equilibrium\n";
+  out << "stage,step,phi,energy,depth,Z,Z_vertex_face,Z_edge_edge,Z_edge_face,Z_face_face,Z_other,Z_no_rattlers,"
+         "rattlers,pressure,"
+         "iterations,evaluations,residual,residual_floor,stop,equilibrium,undone\n";
   for (const auto &r : history)
-    out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},"
-                       "{:.6g},{:.6g},{},{}\n",
+    out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
+                       "{:.17g},{},{},"
+                       "{:.6g},{:.6g},{},{},{}\n",
                        STAGE_NAMES[r.stage], r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1], r.z[2], r.z[3],
-                       r.z[4], r.z[5], r.pressure, (long) r.iterations, (long) r.evaluations, r.residual,
-                       r.residual_floor, r.stop_name(), in_equilibrium(r) ? 1 : 0);
+                       r.z[4], r.z[5], r.z_backbone, (long) r.rattlers, r.pressure, (long) r.iterations, (long) r.evaluations, r.residual,
+                       r.residual_floor, r.stop_name(), in_equilibrium(r) ? 1 : 0, r.undone ? 1 : 0);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixJam::write_results() const
 {
-  const PolyGeom::JammingFit f = fit();
+  const PolyGeom::JammingFit f = fit(), fb = fit(true);
   const auto &par = protocol.parameters();
   if (comm->me != 0) return;
   int expanded = 0, excluded = 0;
@@ -223,11 +233,14 @@ void FixJam::write_results() const
     if (!l.valid()) return fmt::format("undefined ({} states)", l.points);
     return fmt::format(fmt::runtime(format), value, ci);
   };
-  utils::logmesg(lmp, "jam results: phi_J = {}{} ({} states, phi {:.6f} to {:.6f}, 95%), beta = {}, Z_J = {}\n",
+  utils::logmesg(lmp,
+                 "jam results: phi_J = {}{} ({} states, phi {:.6f} to {:.6f}, 95%), beta = {}, Z_J = {} "
+                 "(without rattlers {})\n",
                  logged(f.threshold, f.phi_j, f.phi_j_ci95, "{:.6f} +- {:.6f}"),
                  f.bounded ? " (bounded by the lowest jammed state)" : "", f.threshold.points, f.phi_low,
                  f.phi_high, logged(f.energy, f.beta, f.beta_ci95, "{:.3f} +- {:.3f}"),
-                 logged(f.contacts, f.z_j, f.z_j_ci95, "{:.3f} +- {:.3f}"));
+                 logged(f.contacts, f.z_j, f.z_j_ci95, "{:.3f} +- {:.3f}"),
+                 logged(fb.contacts, fb.z_j, fb.z_j_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
   auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
@@ -243,11 +256,13 @@ void FixJam::write_results() const
   out << fmt::format("  \"fit_phi_range\": [{:.17g}, {:.17g}],\n", f.phi_low, f.phi_high);
   out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.beta, f.beta_ci95));
   out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.z_j, f.z_j_ci95));
+  out << fmt::format("  \"Z_J_no_rattlers\": {},\n", fitted(fb.contacts, fb.z_j, fb.z_j_ci95));
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
-                     "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}}},\n",
+                     "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "
+                     "\"backoff\": {}, \"backoffs\": {}}},\n",
                      par.target, par.strain, par.gamma, par.exponent, par.floor, etol(PolyGeom::JamStage::CONSOLIDATE),
-                     etol(PolyGeom::JamStage::EXPAND), relative_ftol());
+                     etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs());
   out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
 }
 

@@ -31,11 +31,13 @@ struct JamRecord {
   int step;
   double phi, energy, depth;
   double z[6];    // total, vertex-face, edge-edge, edge-face, face-face, other
+  double z_backbone, rattlers;    // Z without rattlers and their number (compute polyhedron/contacts)
   double pressure;
   double iterations, evaluations;    // of the relaxation that ended in this state
   double residual;                   // force-and-torque residual over the mean contact force
   double residual_floor;             // the least residual double precision allows there (0: unknown)
   int stop;                          // why the relaxation ended: a Min::MAXITER ... value
+  bool undone;                       // the expansion step to this state was undone (E fell too far)
   const char *stop_name() const;
 };
 
@@ -66,7 +68,8 @@ class FixJam : public Fix {
   double relative_ftol() const;
   // residual below relative_ftol() (or below what double precision allows), or no force at all
   bool in_equilibrium(const JamRecord &r) const;
-  PolyGeom::JammingFit fit() const;
+  // fits over the equilibrium expansion states; Z_J from Z without rattlers if backbone
+  PolyGeom::JammingFit fit(bool backbone = false) const;
 
  private:
   std::vector<double> parameter_list() const;

@@ -68,6 +68,7 @@ void Jam::command(int narg, char **arg)
     relax(fix->protocol.halt_energy(), fix->etol(fix->protocol.stage()));
     JamRecord record = measure();
     const JamStage before = fix->protocol.stage();
+    const int backoffs = fix->protocol.backoffs();
     // convex bodies fill space at phi = 1 (aligned cubes jam there); past phi = 2 at least half of
     // the particles' volume overlaps, and a consolidation that got there will not reach its target
     if (before == JamStage::CONSOLIDATE && record.phi > 2.0)
@@ -76,6 +77,7 @@ void Jam::command(int narg, char **arg)
                  "energy (mean energy {:.6g}, target {:.6g}); lower fix jam's target (or the pair style's m)",
                  record.phi, record.energy, fix->protocol.parameters().target);
     fix->protocol.observe(record.energy, record.z[0] > 0.0);
+    record.undone = fix->protocol.backoffs() > backoffs;
     fix->strained = false;
     const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;
     record.stage = (int) (expansion_branch ? JamStage::EXPAND : JamStage::CONSOLIDATE);
@@ -86,10 +88,11 @@ void Jam::command(int narg, char **arg)
     if (comm->me == 0)
       utils::logmesg(lmp,
                      "jam step {} {}: phi {:.8f} E {:.6e} Z {:.4f} depth {:.6e} iterations {} evaluations {} "
-                     "residual {:.3e} stop {} next strain {:.6e}\n",
+                     "residual {:.3e} stop {}{} next strain {:.6e}\n",
                      record.step, expansion_branch ? "expand" : "consolidate", record.phi, record.energy,
                      record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
-                     record.residual, record.stop_name(), fix->protocol.pending_strain());
+                     record.residual, record.stop_name(), record.undone ? " (E fell too far: step undone)" : "",
+                     fix->protocol.pending_strain());
   }
   remove_helpers();
   if (fix->protocol.stage() == JamStage::DONE) {
@@ -213,5 +216,7 @@ JamRecord Jam::measure()
   contacts->compute_vector();
   for (int k = 0; k < 6; k++) r.z[k] = contacts->vector[k];
   r.depth = contacts->vector[7];
+  r.z_backbone = contacts->vector[9];
+  r.rattlers = contacts->vector[10];
   return r;
 }

@@ -38,7 +38,9 @@ class PairHessian {
                 const PairEnergyLaw &law, Vector12 &g, bool rotations = true);
 
   // symmetric Hessian by central differences with a step of 1e-4 of the contact depth in x
-  // (over the sum of circumradii in theta); false when A and B do not overlap. Without
+  // (over the sum of circumradii in theta): 24 gradient calls, relative error about 1e-8 (forward
+  // differences, half the calls, err by 1e-5, which near jamming, with condition numbers of 1e8,
+  // spoils the soft directions of the Newton step); false when A and B do not overlap. Without
   // rotations only the centroid rows and columns are computed (the others are zero).
   bool hessian(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
                const PairEnergyLaw &law, Matrix12 &hess, bool rotations = true);

@@ -10,15 +10,29 @@
 
 namespace PolyGeom {
 
+static constexpr int MAX_BACKOFFS = 10;
+
 double JamProtocol::expansion_strain(double energy) const
 {
-  return par_.gamma * std::pow(energy, 1.0 / (3.0 * par_.exponent));
+  return scale_ * par_.gamma * std::pow(energy, 1.0 / (3.0 * par_.exponent));
+}
+
+bool JamProtocol::backs_off(double energy) const
+{
+  return par_.backoff > 0.0 && last_energy_ > 0.0 && applied_ > 0.0 && energy * par_.backoff < last_energy_ &&
+      backoffs() < MAX_BACKOFFS;
+}
+
+int JamProtocol::backoffs() const
+{
+  return (int) std::lround(-std::log2(scale_));
 }
 
 void JamProtocol::observe(double energy, bool has_contacts)
 {
   ++steps_;
   ++stage_steps_;
+  applied_ = pending_;
   if (stage_ == JamStage::CONSOLIDATE) {
     if (energy < 0.25 * par_.target) {
       seen_low_ = true;
@@ -27,6 +41,7 @@ void JamProtocol::observe(double energy, bool has_contacts)
       consolidated_ = true;
       stage_ = JamStage::EXPAND;
       stage_steps_ = 0;
+      last_energy_ = energy;
       pending_ = expansion_strain(energy);
     } else if (!seen_low_) {
       // a start above the target: back off whole steps until the energy is low
@@ -37,6 +52,13 @@ void JamProtocol::observe(double energy, bool has_contacts)
     }
     if (stage_ == JamStage::CONSOLIDATE && stage_steps_ >= par_.max_steps) stage_ = JamStage::DONE;
   } else if (stage_ == JamStage::EXPAND) {
+    if (backs_off(energy)) {
+      // undo the step (V -> V / (1 + s)); the state it came from is relaxed again
+      pending_ = 1.0 / (1.0 + applied_) - 1.0;
+      scale_ *= 0.5;
+      return;
+    }
+    last_energy_ = energy;
     if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps) {
       stage_ = JamStage::DONE;
       pending_ = 0.0;
@@ -48,13 +70,13 @@ void JamProtocol::observe(double energy, bool has_contacts)
 
 std::vector<double> JamProtocol::state() const
 {
-  return {(double) stage_, eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0,
-          seen_low_ ? 1.0 : 0.0};
+  return {(double) stage_,     eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0,
+          seen_low_ ? 1.0 : 0.0, scale_, last_energy_,    applied_};
 }
 
 void JamProtocol::restore(const std::vector<double> &s)
 {
-  if (s.size() != 7) throw std::invalid_argument("JamProtocol::restore: wrong state size");
+  if (s.size() != 10) throw std::invalid_argument("JamProtocol::restore: wrong state size");
   stage_ = (JamStage) (int) s[0];
   eps_ = s[1];
   pending_ = s[2];
@@ -62,6 +84,9 @@ void JamProtocol::restore(const std::vector<double> &s)
   stage_steps_ = (int) s[4];
   consolidated_ = s[5] != 0.0;
   seen_low_ = s[6] != 0.0;
+  scale_ = s[7];
+  last_energy_ = s[8];
+  applied_ = s[9];
 }
 
 }    // namespace PolyGeom

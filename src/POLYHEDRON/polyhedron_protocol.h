@@ -9,7 +9,10 @@
    E_t/4 <= E <= E_t, or expand by -3/4 eps and continue with eps/4 (a start
    above E_t, which the paper's rule cannot undo, first expands by whole -eps).
    Expansion: strain gamma E^(1/(3m)) per step until E < floor, no contacts
-   are left, or the step limit.
+   are left, or the step limit. Where one step drops E by more than the
+   back-off factor (an ordered packing can fall from E ~ 1e-5 to 1e-20 in
+   one step, leaving too few states to fit), the step is undone and all
+   later expansion strains are halved, at most 10 times.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_PROTOCOL_H
@@ -26,6 +29,7 @@ struct JamParameters {
   double exponent = 2.0;       // m of the pair style
   double floor = 1.0e-14;      // expansion ends below this mean energy
   int max_steps = 2000;        // strain steps per stage
+  double backoff = 100.0;      // an expansion step lowering E by more than this is undone (0: never)
 };
 
 enum class JamStage { CONSOLIDATE = 0, EXPAND = 1, DONE = 2 };
@@ -45,6 +49,7 @@ class JamProtocol {
   bool consolidated() const { return consolidated_; }
   const JamParameters &parameters() const { return par_; }
   void set_exponent(double m) { par_.exponent = m; }    // the pair style's m
+  int backoffs() const;    // expansion steps undone so far
 
   // The relaxation after the pending strain ended at mean energy `energy`.
   void observe(double energy, bool has_contacts);
@@ -60,8 +65,12 @@ class JamProtocol {
   int steps_ = 0, stage_steps_ = 0;
   bool consolidated_ = false;
   bool seen_low_ = false;    // a consolidation state below E_t/4 was seen
+  double scale_ = 1.0;         // of the expansion strains, halved at each back-off
+  double last_energy_ = 0.0;   // of the previous expansion state (0: none yet)
+  double applied_ = 0.0;       // the strain that led to the state being observed
 
   double expansion_strain(double energy) const;
+  bool backs_off(double energy) const;
 };
 
 }    // namespace PolyGeom

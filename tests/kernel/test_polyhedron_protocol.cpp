@@ -81,3 +81,38 @@ TEST(PolyhedronProtocol, AStartAboveTheTargetBacksOffWholeSteps)
   protocol.observe(10 * par.target, true);
   EXPECT_DOUBLE_EQ(protocol.pending_strain(), -0.75 * par.strain);
 }
+
+TEST(PolyhedronProtocol, AStepThatDropsTheEnergyTooFarIsUndoneAndLaterStepsHalved)
+{
+  JamParameters par;
+  JamProtocol protocol(par);
+  protocol.observe(0.0, false);              // dilute: compress
+  protocol.observe(0.5 * par.target, true);    // accepted: expand
+  const double first = protocol.pending_strain();
+  ASSERT_GT(first, 0.0);
+  protocol.observe(1e-3 * 0.5 * par.target, true);    // E fell 1000-fold (> backoff 100): undo
+  EXPECT_EQ(protocol.backoffs(), 1);
+  EXPECT_NEAR((1.0 + first) * (1.0 + protocol.pending_strain()), 1.0, 1e-15);
+  EXPECT_EQ(protocol.stage(), JamStage::EXPAND);
+  protocol.observe(0.5 * par.target, true);    // back at the accepted state's volume
+  EXPECT_NEAR(protocol.pending_strain(), 0.5 * first, 1e-15);
+  protocol.observe(0.1 * par.target, true);    // a 5-fold drop is fine
+  EXPECT_EQ(protocol.backoffs(), 1);
+  const std::vector<double> saved = protocol.state();
+  JamProtocol resumed(par);
+  resumed.restore(saved);
+  EXPECT_EQ(resumed.backoffs(), 1);
+  EXPECT_EQ(resumed.pending_strain(), protocol.pending_strain());
+}
+
+TEST(PolyhedronProtocol, BackOffZeroKeepsThePapersProtocol)
+{
+  JamParameters par;
+  par.backoff = 0.0;
+  JamProtocol protocol(par);
+  protocol.observe(0.0, false);
+  protocol.observe(0.5 * par.target, true);
+  protocol.observe(1e-12, true);    // far below: the paper's protocol expands on
+  EXPECT_EQ(protocol.backoffs(), 0);
+  EXPECT_GT(protocol.pending_strain(), 0.0);
+}

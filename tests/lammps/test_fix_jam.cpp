@@ -52,7 +52,7 @@ class FixJamTest : public LammpsTest {
 TEST_F(FixJamTest, EightCubesConsolidateIntoTheTargetBandAndExpandWithFallingEnergy)
 {
   random_cubes(8);
-  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file jam8");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file jam8");
   command("jam protocol");
   const auto &history = jam_fix()->history;
   ASSERT_TRUE(jam_fix()->protocol.consolidated());
@@ -62,12 +62,13 @@ TEST_F(FixJamTest, EightCubesConsolidateIntoTheTargetBandAndExpandWithFallingEne
   EXPECT_LE(history[first].energy, 3.2e-5);
   ASSERT_GT(history.size() - first, 4u);
   for (std::size_t k = first + 1; k < history.size(); k++) {
+    if (history[k - 1].undone) continue;    // the step back after an undone step
     EXPECT_LT(history[k].energy, history[k - 1].energy) << "expansion state " << k;
     EXPECT_LT(history[k].phi, history[k - 1].phi);
   }
   const auto fit = jam_fix()->fit();
-  EXPECT_GT(fit.threshold.intercept, 0.5);
-  EXPECT_LT(fit.threshold.intercept, history[first].phi);
+  EXPECT_GT(fit.phi_j, 0.5);
+  EXPECT_LT(fit.phi_j, history[first].phi);
   std::ifstream json("jam8.json"), csv("jam8.csv");
   EXPECT_TRUE(json.good());
   EXPECT_TRUE(csv.good());
@@ -82,16 +83,15 @@ TEST_F(FixJamTest, AlignedCubeCrystalJamsAtPhiOne)
   command("jam protocol");
   const auto fit = jam_fix()->fit();
   ASSERT_TRUE(fit.threshold.valid());
-  EXPECT_NEAR(fit.threshold.intercept, 1.0, std::max(fit.threshold.intercept_ci95, 1e-12))
-      << "phi_J = " << fit.threshold.intercept << " +- " << fit.threshold.intercept_ci95;
-  EXPECT_LT(fit.threshold.intercept_ci95, 1e-2);
-  EXPECT_NEAR(fit.energy.slope, 2.0, 0.1);    // face-face contacts: E ~ (phi - phi_J)^2
+  EXPECT_NEAR(fit.phi_j, 1.0, std::max(fit.phi_j_ci95, 1e-12)) << "phi_J = " << fit.phi_j << " +- " << fit.phi_j_ci95;
+  EXPECT_LT(fit.phi_j_ci95, 1e-2);
+  EXPECT_NEAR(fit.beta, 2.0, std::max(fit.beta_ci95, 0.05));    // face-face contacts: E ~ (phi - phi_J)^2
 }
 
 TEST_F(FixJamTest, ResumingFromARestartEndsWhereAnUninterruptedRunEnds)
 {
   random_cubes(8);
-  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file full");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file full");
   command("jam protocol steps 70");
   command("write_restart jam.restart");
   command("jam protocol");
@@ -101,12 +101,12 @@ TEST_F(FixJamTest, ResumingFromARestartEndsWhereAnUninterruptedRunEnds)
   start();
   command("read_restart jam.restart");
   command("min_style polyhedron/newton");    // restart files do not keep the min style
-  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file resumed");
   ASSERT_EQ(jam_fix()->history.size(), 70u);
   command("jam protocol");
   const auto resumed = jam_fix()->fit();
   EXPECT_EQ(jam_fix()->history.size(), states);
-  EXPECT_NEAR(resumed.threshold.intercept, uninterrupted.threshold.intercept, 1e-8);
+  EXPECT_NEAR(resumed.phi_j, uninterrupted.phi_j, 1e-8);
 }
 
 TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
@@ -121,7 +121,7 @@ TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
   for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 3; step += 5) {
     start();
     if (!error_of(fmt::format("read_restart mid.{}.restart", step)).empty()) continue;
-    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
+    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file resumed");
     if (!jam_fix()->strained) continue;
     const double box = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
     const std::size_t before = jam_fix()->history.size();

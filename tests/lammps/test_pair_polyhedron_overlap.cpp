@@ -306,6 +306,47 @@ TEST_F(PairPolyhedronOverlap, ContactComputesAndTorqueInclusiveFnorm)
   }
 }
 
+TEST_F(PairPolyhedronOverlap, RattlersArePrunedOneAfterAnother)
+{
+  // a compressed simple-cubic crystal (spacing 0.98: faces, edges and corners of all 26 neighbours
+  // overlap) and, in another box, a plus: a cube with 4 arms in a plane, each arm touching the
+  // centre and its 2 neighbouring arms (edge to edge). The arms (3 contacts) are rattlers; without
+  // them the centre (4 contacts) has none left, so it is one too.
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command(fmt::format("lattice sc {}", 1.0 / std::pow(0.98, 3)));
+  command("region box block 0 3 0 3 0 3");
+  command("create_box 1 box");
+  command("create_atoms 1 box");
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  command("compute contacts all polyhedron/contacts");
+  command("run 0 post no");
+  Compute *stats = compute("contacts");
+  stats->compute_vector();
+  EXPECT_NEAR(stats->vector[0], 26.0, 1e-12);
+  EXPECT_NEAR(stats->vector[9], 26.0, 1e-12);
+  EXPECT_EQ(stats->vector[10], 0.0);
+
+  start();
+  command("units lj");
+  command("atom_style polyhedron " + library() + " cube");
+  command("region box block -5 5 -5 5 -5 5");
+  command("create_box 1 box");
+  command("create_atoms 1 single 0 0 0");
+  for (const char *arm : {"0.98 0 0", "-0.98 0 0", "0 0.98 0", "0 -0.98 0"})
+    command(std::string("create_atoms 1 single ") + arm);
+  command("pair_style polyhedron/overlap 2.0");
+  command("pair_coeff * * 1.0");
+  command("compute contacts all polyhedron/contacts");
+  command("run 0 post no");
+  stats = compute("contacts");
+  stats->compute_vector();
+  EXPECT_NEAR(stats->vector[0], 16.0 / 5.0, 1e-12);
+  EXPECT_EQ(stats->vector[9], 0.0);
+  EXPECT_EQ(stats->vector[10], 5.0);
+}
+
 TEST_F(PairPolyhedronOverlap, BadArgumentsAreClearErrors)
 {
   command("units lj");
