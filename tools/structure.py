@@ -4,7 +4,8 @@ radial distribution function g(r), face-face angular correlation F(r) and the ne
 parameter S with its director.
 
 usage: tools/structure.py DUMP SHAPES.poly SHAPE [--axes faces|vertices] [--bins N] [--out PREFIX]
-  DUMP    dump custom with columns id type x y z and the quaternion w i j k as c_q[1..4]
+  DUMP    dump custom with columns id type x y z and the quaternion w i j k, named quatw quati quatj
+          quatk (as the examples write them, for OVITO) or c_q[1..4] (compute property/atom q)
           (the last snapshot is used); one shape for all particles
   --axes  direction vectors for S: face normals (cubes) or vertex directions (octahedra)
 Writes PREFIX_rdf.csv (r/R_min, g, F) and prints S and the director. Needs Debian's numpy.
@@ -52,7 +53,11 @@ def read_last_snapshot(path):
     data = np.array([[float(x) for x in line.split()] for line in block[9:9 + n]])
     col = {c: i for i, c in enumerate(columns)}
     x = data[:, [col["x"], col["y"], col["z"]]]
-    q = data[:, [col["c_q[1]"], col["c_q[2]"], col["c_q[3]"], col["c_q[4]"]]]
+    names = ["quatw", "quati", "quatj", "quatk"] if "quatw" in col else ["c_q[1]", "c_q[2]", "c_q[3]", "c_q[4]"]
+    missing = [n for n in names if n not in col]
+    if missing:
+        sys.exit(f"{path}: no quaternion columns (quatw quati quatj quatk or c_q[1..4]) in the dump")
+    q = data[:, [col[n] for n in names]]
     return x, q / np.linalg.norm(q, axis=1)[:, None], box[:, 1] - box[:, 0]
 
 

@@ -26,9 +26,9 @@ def write_dump(path, x, q, side):
         f.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{len(x)}\nITEM: BOX BOUNDS pp pp pp\n")
         for _ in range(3):
             f.write(f"0 {side}\n")
-        f.write("ITEM: ATOMS id type x y z c_q[1] c_q[2] c_q[3] c_q[4]\n")
+        f.write("ITEM: ATOMS id type x y z quatw quati quatj quatk v_one\n")    # as the examples write it
         for i, (p, r) in enumerate(zip(x, q)):
-            f.write(f"{i + 1} 1 {p[0]} {p[1]} {p[2]} {r[0]} {r[1]} {r[2]} {r[3]}\n")
+            f.write(f"{i + 1} 1 {p[0]} {p[1]} {p[2]} {r[0]} {r[1]} {r[2]} {r[3]} 1\n")
 
 
 def run(dump, *extra):
