@@ -121,7 +121,7 @@ TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
   for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 3; step += 5) {
     start();
     if (!error_of(fmt::format("read_restart mid.{}.restart", step)).empty()) continue;
-    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file resumed");
+    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
     if (!jam_fix()->strained) continue;
     const double box = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
     const std::size_t before = jam_fix()->history.size();
@@ -182,12 +182,29 @@ TEST_F(FixJamTest, AnUnreachableTargetStopsWithAMessageNamingTheParameters)
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("> 2 without reaching the target energy"));
 }
 
+TEST_F(FixJamTest, BackingOffGathersTheStatesThePapersProtocolCannot)
+{
+  // the same crystal and strain as below, with the default back-off: steps that drop E more than
+  // 100-fold are undone and the strain halved until the expansion yields states to fit
+  aligned_cube_crystal();
+  command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 5 floor 1e-12 file backoff");
+  command("jam protocol");
+  const auto fit = jam_fix()->fit();
+  ASSERT_TRUE(fit.threshold.valid());
+  EXPECT_GT(jam_fix()->protocol.backoffs(), 0);
+  EXPECT_NEAR(fit.phi_j, 1.0, std::max(fit.phi_j_ci95, 1e-9));
+  EXPECT_GT(fit.phi_j_ci95, 0.0);
+  EXPECT_LT(fit.phi_j_ci95, 1e-2);
+  EXPECT_TRUE(fit.energy.valid());
+}
+
 TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
 {
-  // the aligned crystal with a large expansion strain leaves contacts after 1-2 states only
+  // the paper's protocol (backoff 0) on the aligned crystal with a large expansion strain leaves
+  // contacts after 1-2 states only
   aligned_cube_crystal();
   command("log few.log");
-  command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 5 floor 1e-12 file few");
+  command("fix protocol all jam target 3.2e-5 strain -0.01 gamma 5 floor 1e-12 backoff 0 file few");
   command("jam protocol");
   command("log none");
   ASSERT_FALSE(jam_fix()->fit().threshold.valid());
