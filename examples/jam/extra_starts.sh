@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Three more random starts per solid (seeds 11-13 and 21-23), run like the examples, in OUT_DIR;
-# prints a markdown table: phi_J, the lowest jammed phi, beta, Z_J, the worst fitted residual over
+# prints a markdown table: phi_J, the lowest jammed phi of the expansion fitted, beta, Z_J, the worst fitted residual over
 # max(ftol, floor), and the most iterations of one relaxation.
 # usage: ./extra_starts.sh OUT_DIR [ranks]
 set -euo pipefail
@@ -20,13 +20,15 @@ for shape in tetrahedron cube octahedron dodecahedron icosahedron; do
 done
 /usr/bin/python3 - <<'PY'
 import csv, glob, json
-print("| start | phi_J | lowest jammed phi | beta | Z_J | worst fitted residual / max(ftol, floor) | most iterations |")
+print("| start | phi_J | lowest jammed phi (fitted expansion) | beta | Z_J | worst fitted residual / max(ftol, floor) | most iterations |")
 print("|---|---|---|---|---|---|---|")
 for path in sorted(glob.glob("jam_*.json")):
     name = path[4:-5]
     j = json.load(open(path))
     rows = list(csv.DictReader(open(f"jam_{name}.csv")))
-    eq = [r for r in rows if r["stage"] == "expand" and r["equilibrium"] == "1" and r["undone"] == "0"]
+    # the last expansion: a packing consolidated again after it rearranged starts a new one
+    last = max((k + 1 for k, r in enumerate(rows) if r["stage"] == "consolidate"), default=0)
+    eq = [r for r in rows[last:] if r["stage"] == "expand" and r["equilibrium"] == "1" and r["undone"] == "0"]
     jammed = [float(r["phi"]) for r in eq if float(r["energy"]) > 0 and float(r["Z"]) > 0]
     lo, hi = j["fit_phi_range"] or (0, 0)
     fitted = [r for r in eq if lo <= float(r["phi"]) <= hi]

@@ -182,8 +182,13 @@ std::string FixJam::restart_name() const
 
 PolyGeom::JammingFit FixJam::fit(bool backbone) const
 {
+  // the last expansion: a packing consolidated again after it rearranged starts a new one
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < history.size(); k++)
+    if (history[k].stage == (int) PolyGeom::JamStage::CONSOLIDATE) first = k + 1;
   std::vector<double> phi, e, d, z;
-  for (const auto &r : history) {
+  for (std::size_t k = first; k < history.size(); k++) {
+    const JamRecord &r = history[k];
     if (r.stage != (int) PolyGeom::JamStage::EXPAND || r.undone || !in_equilibrium(r)) continue;
     phi.push_back(r.phi);
     e.push_back(r.energy);
@@ -260,9 +265,10 @@ void FixJam::write_results() const
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
                      "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "
-                     "\"backoff\": {}, \"backoffs\": {}}},\n",
+                     "\"backoff\": {}, \"backoffs\": {}, \"reconsolidations\": {}}},\n",
                      par.target, par.strain, par.gamma, par.exponent, par.floor, etol(PolyGeom::JamStage::CONSOLIDATE),
-                     etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs());
+                     etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs(),
+                     protocol.reconsolidations());
   out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
 }
 

@@ -11,6 +11,7 @@
 namespace PolyGeom {
 
 static constexpr int MAX_BACKOFFS = 10;
+static constexpr int MAX_RECONSOLIDATIONS = 3;
 
 double JamProtocol::expansion_strain(double energy) const
 {
@@ -52,10 +53,24 @@ void JamProtocol::observe(double energy, bool has_contacts)
     }
     if (stage_ == JamStage::CONSOLIDATE && stage_steps_ >= par_.max_steps) stage_ = JamStage::DONE;
   } else if (stage_ == JamStage::EXPAND) {
+    const bool after_undo = undoing_;
+    undoing_ = false;
     if (backs_off(energy)) {
       // undo the step (V -> V / (1 + s)); the state it came from is relaxed again
       pending_ = 1.0 / (1.0 + applied_) - 1.0;
       scale_ *= 0.5;
+      undoing_ = true;
+      return;
+    }
+    if (after_undo && (energy < par_.floor || !has_contacts) && reconsolidations_ < MAX_RECONSOLIDATIONS) {
+      // the packing rearranged for good: consolidate the new structure and expand it anew
+      ++reconsolidations_;
+      stage_ = JamStage::CONSOLIDATE;
+      stage_steps_ = 0;
+      eps_ = par_.strain;
+      seen_low_ = true;
+      last_energy_ = 0.0;
+      pending_ = eps_;
       return;
     }
     last_energy_ = energy;
@@ -71,12 +86,13 @@ void JamProtocol::observe(double energy, bool has_contacts)
 std::vector<double> JamProtocol::state() const
 {
   return {(double) stage_,     eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0,
-          seen_low_ ? 1.0 : 0.0, scale_, last_energy_,    applied_};
+          seen_low_ ? 1.0 : 0.0, scale_, last_energy_,    applied_, (double) reconsolidations_,
+          undoing_ ? 1.0 : 0.0};
 }
 
 void JamProtocol::restore(const std::vector<double> &s)
 {
-  if (s.size() != 10) throw std::invalid_argument("JamProtocol::restore: wrong state size");
+  if (s.size() != 12) throw std::invalid_argument("JamProtocol::restore: wrong state size");
   stage_ = (JamStage) (int) s[0];
   eps_ = s[1];
   pending_ = s[2];
@@ -87,6 +103,8 @@ void JamProtocol::restore(const std::vector<double> &s)
   scale_ = s[7];
   last_energy_ = s[8];
   applied_ = s[9];
+  reconsolidations_ = (int) s[10];
+  undoing_ = s[11] != 0.0;
 }
 
 }    // namespace PolyGeom

@@ -12,7 +12,11 @@
    are left, or the step limit. Where one step drops E by more than the
    back-off factor (an ordered packing can fall from E ~ 1e-5 to 1e-20 in
    one step, leaving too few states to fit), the step is undone and all
-   later expansion strains are halved, at most 10 times.
+   later expansion strains are halved, at most 10 times. If the packing
+   relaxed after the undo stays below the floor (it rearranged, e.g.
+   crystallized, and keeps the new structure), it is consolidated again
+   from there and expanded anew (at most 3 times); the fits use the last
+   expansion.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_PROTOCOL_H
@@ -50,6 +54,7 @@ class JamProtocol {
   const JamParameters &parameters() const { return par_; }
   void set_exponent(double m) { par_.exponent = m; }    // the pair style's m
   int backoffs() const;    // expansion steps undone so far
+  int reconsolidations() const { return reconsolidations_; }
 
   // The relaxation after the pending strain ended at mean energy `energy`.
   void observe(double energy, bool has_contacts);
@@ -68,6 +73,8 @@ class JamProtocol {
   double scale_ = 1.0;         // of the expansion strains, halved at each back-off
   double last_energy_ = 0.0;   // of the previous expansion state (0: none yet)
   double applied_ = 0.0;       // the strain that led to the state being observed
+  int reconsolidations_ = 0;   // times a rearranged packing was consolidated again
+  bool undoing_ = false;       // the state being observed is the relaxation after an undo
 
   double expansion_strain(double energy) const;
   bool backs_off(double energy) const;

@@ -116,3 +116,22 @@ TEST(PolyhedronProtocol, BackOffZeroKeepsThePapersProtocol)
   EXPECT_EQ(protocol.backoffs(), 0);
   EXPECT_GT(protocol.pending_strain(), 0.0);
 }
+
+TEST(PolyhedronProtocol, APackingThatStaysBelowTheFloorAfterAnUndoIsConsolidatedAgain)
+{
+  JamParameters par;
+  JamProtocol protocol(par);
+  protocol.observe(0.0, false);
+  protocol.observe(0.5 * par.target, true);    // accepted: expand
+  protocol.observe(1e-9, true);                // fell 16000-fold: undo
+  ASSERT_EQ(protocol.backoffs(), 1);
+  protocol.observe(1e-16, true);    // back at the old volume, still below the floor: it rearranged
+  EXPECT_EQ(protocol.stage(), JamStage::CONSOLIDATE);
+  EXPECT_EQ(protocol.reconsolidations(), 1);
+  EXPECT_DOUBLE_EQ(protocol.pending_strain(), par.strain);
+  protocol.observe(0.5 * par.target, true);    // the new structure consolidated: expand it
+  EXPECT_EQ(protocol.stage(), JamStage::EXPAND);
+  JamProtocol resumed(par);
+  resumed.restore(protocol.state());
+  EXPECT_EQ(resumed.reconsolidations(), 1);
+}
