@@ -14,7 +14,7 @@ gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
 # Style tests: a real LAMMPS library instance per test.
 add_executable(test_polyhedron_styles lammps/test_main.cpp lammps/test_atom_style_polyhedron.cpp
   lammps/test_core_orientation.cpp lammps/test_pair_polyhedron_overlap.cpp lammps/test_fix_jam.cpp
-  lammps/test_torque_harness.cpp lammps/test_min_polyhedron.cpp)
+  lammps/test_torque_harness.cpp lammps/test_min_polyhedron.cpp lammps/test_command_fuzz.cpp)
 target_link_libraries(test_polyhedron_styles PRIVATE lammps Eigen3::Eigen GTest::gtest GTest::gmock)
 target_include_directories(test_polyhedron_styles PRIVATE ${POLYHEDRON_DIR})
 target_compile_definitions(test_polyhedron_styles PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials"

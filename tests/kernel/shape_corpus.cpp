@@ -80,15 +80,11 @@ const ConvexShape &platonic(const std::string &name)
   throw std::runtime_error("no Platonic solid named " + name);
 }
 
-ConvexShape random_hull(std::mt19937_64 &rng, int npoints, const std::string &name)
+ConvexShape hull_of(const std::vector<Vec3> &points, const std::string &name)
 {
-  std::normal_distribution<double> gauss;
+  const int npoints = (int) points.size();
   std::vector<double> xyz;
-  for (int i = 0; i < npoints; ++i) {
-    Vec3 u(gauss(rng), gauss(rng), gauss(rng));
-    u.normalize();
-    xyz.insert(xyz.end(), {u.x(), 0.7 * u.y(), 0.5 * u.z()});
-  }
+  for (const Vec3 &p : points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
   std::vector<Vec3> vertices;
   std::vector<std::vector<int>> faces;
   with_hull(xyz, "Qt", [&](qhT *qh) {
@@ -110,7 +106,50 @@ ConvexShape random_hull(std::mt19937_64 &rng, int npoints, const std::string &na
       faces.push_back(tri);
     }
   });
-  return PolyGeom::make_shape(name, vertices, faces, "random hull " + name);
+  return PolyGeom::make_shape(name, vertices, faces, "hull " + name);
+}
+
+ConvexShape random_hull(std::mt19937_64 &rng, int npoints, const std::string &name)
+{
+  return hull_of(points_on_ellipsoid(rng, npoints), name);
+}
+
+std::vector<Vec3> points_on_ellipsoid(std::mt19937_64 &rng, int npoints)
+{
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> points;
+  for (int i = 0; i < npoints; ++i) {
+    const Vec3 u = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    points.emplace_back(u.x(), 0.7 * u.y(), 0.5 * u.z());
+  }
+  return points;
+}
+
+std::vector<Vec3> points_near_cube(std::mt19937_64 &rng, int npoints, double jitter)
+{
+  std::uniform_real_distribution<double> uni(-0.5, 0.5), shake(-jitter, jitter);
+  std::vector<Vec3> points;
+  for (int c = 0; c < 8; ++c) points.emplace_back(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+  for (int i = 0; i < npoints; ++i) {
+    Vec3 p(uni(rng), uni(rng), uni(rng));
+    p[i % 3] = i % 2 ? 0.5 : -0.5;    // on a face, then shaken off it
+    points.push_back(p + Vec3(shake(rng), shake(rng), shake(rng)));
+  }
+  for (Vec3 &p : points) p += Vec3(shake(rng), shake(rng), shake(rng));
+  return points;
+}
+
+std::vector<Vec3> points_near_plane(std::mt19937_64 &rng, int npoints, double thickness)
+{
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> across(-0.5 * thickness, 0.5 * thickness);
+  std::vector<Vec3> points;
+  for (int i = 0; i < npoints; ++i) {
+    const double r = std::sqrt(std::uniform_real_distribution<double>(0.0, 1.0)(rng)), t = 2 * M_PI * (i * 0.618034);
+    points.emplace_back(r * std::cos(t), r * std::sin(t), across(rng));
+  }
+  points.emplace_back(0.0, 0.0, 0.3);    // one apex keeps the body three-dimensional
+  return points;
 }
 
 PolyGeom::Quat random_rotation(std::mt19937_64 &rng)

@@ -22,6 +22,14 @@ const ConvexShape &platonic(const std::string &name);
 // faces triangulated by qhull and merged where coplanar by make_shape.
 ConvexShape random_hull(std::mt19937_64 &rng, int npoints, const std::string &name);
 
+// The convex hull of the points by qhull, as a shape (make_shape may refuse it, naming why).
+ConvexShape hull_of(const std::vector<Vec3> &points, const std::string &name);
+std::vector<Vec3> points_on_ellipsoid(std::mt19937_64 &rng, int npoints);
+// a unit cube's corners and points on its faces, all shaken by up to `jitter`
+std::vector<Vec3> points_near_cube(std::mt19937_64 &rng, int npoints, double jitter);
+// a unit disc `thickness` thick (points near one plane) and one apex 0.3 above it
+std::vector<Vec3> points_near_plane(std::mt19937_64 &rng, int npoints, double thickness);
+
 PolyGeom::Quat random_rotation(std::mt19937_64 &rng);
 
 // Intersection volume by an independent route: the vertices of A∩B (vertices of one inside the

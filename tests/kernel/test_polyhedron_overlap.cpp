@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 using namespace PolyGeom;
 using PolyTest::platonic;
@@ -335,6 +336,65 @@ TEST(PolyhedronOverlapOracle, FinelyFacetedHullsUpTo5000Vertices)
     }
     EXPECT_GT(overlapping, poses / 10) << n << " vertices";
   }
+}
+
+// Hulls of awkward point sets: cubes with jittered corners and near-face points (near-coplanar
+// faces, short edges), thin discs with an apex (near-coplanar clusters), ellipsoids. A set that
+// make_shape refuses must say why; every shape built must give finite, swap-symmetric volumes
+// that match the oracle.
+TEST(PolyhedronOverlapOracle, HullsOfJitteredCubesThinDiscsAndEllipsoids)
+{
+  std::mt19937_64 rng(777);
+  struct Kind {
+    std::string name;
+    std::function<std::vector<Vec3>(int)> points;
+  };
+  const std::vector<Kind> kinds = {
+      {"cube jitter 1e-12", [&](int n) { return PolyTest::points_near_cube(rng, n, 1e-12); }},
+      {"cube jitter 1e-7", [&](int n) { return PolyTest::points_near_cube(rng, n, 1e-7); }},
+      {"cube jitter 1e-3", [&](int n) { return PolyTest::points_near_cube(rng, n, 1e-3); }},
+      {"disc 1e-3 thick", [&](int n) { return PolyTest::points_near_plane(rng, n, 1e-3); }},
+      {"disc 1e-9 thick", [&](int n) { return PolyTest::points_near_plane(rng, n, 1e-9); }},
+      {"ellipsoid", [&](int n) { return PolyTest::points_on_ellipsoid(rng, n); }},
+  };
+  OverlapCalculator calc;
+  int built = 0, refused = 0, compared = 0;
+  for (const Kind &kind : kinds)
+    for (const int n : {4, 12, 60, 400}) {
+      ConvexShape a, b;
+      try {
+        a = PolyTest::hull_of(kind.points(n), "a");
+        b = PolyTest::hull_of(kind.points(n), "b");
+      } catch (std::exception &e) {
+        // a refusal is fine if it says what is wrong (here: sliver triangles of nearly coplanar
+        // points that this test orients by a cross product and so gets wrong, caught by make_shape)
+        EXPECT_GT(std::string(e.what()).size(), 20u) << kind.name << " " << n;
+        std::printf("refused %s, %d points: %s\n", kind.name.c_str(), n, e.what());
+        ++refused;
+        continue;
+      }
+      ++built;
+      const double reach = a.circumradius + b.circumradius;
+      for (int i = 0; i < 40; ++i) {
+        const Pose pa{Vec3::Zero(), PolyTest::random_rotation(rng)};
+        const Pose pb = random_pose_near(rng, reach);
+        double v = -1.0, swapped = -1.0;
+        ASSERT_NO_THROW(v = calc.volume(a, pa, b, pb)) << kind.name << " " << n << " pose " << i;
+        ASSERT_NO_THROW(swapped = calc.volume(b, pb, a, pa)) << kind.name << " " << n << " pose " << i;
+        ASSERT_TRUE(std::isfinite(v));
+        EXPECT_GE(v, 0.0);
+        EXPECT_LE(v, std::min(a.volume, b.volume) * (1 + 1e-12));
+        EXPECT_EQ(v, swapped) << kind.name << " " << n << " pose " << i;
+        if (i % 4 == 0) {
+          EXPECT_NEAR(v, PolyTest::oracle_volume(a, pa, b, pb), 1e-9 * std::min(a.volume, b.volume))
+              << kind.name << " " << n << " pose " << i;
+          ++compared;
+        }
+      }
+    }
+  std::printf("awkward hulls: %d built, %d refused with a message, %d volumes against the oracle\n", built,
+              refused, compared);
+  EXPECT_GT(built, 15);
 }
 
 // Lattice-like scenes: right-angle and 45-degree orientations on a grid of centre offsets put
