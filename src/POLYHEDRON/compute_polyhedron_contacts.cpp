@@ -13,6 +13,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "gather_on_rank0.h"
 #include "pair_polyhedron_overlap.h"
 #include "update.h"
 
@@ -99,16 +100,7 @@ void ComputePolyhedronContacts::backbone_contacts(const std::vector<PolyhedronCo
     mine.push_back(c.tag_i);
     mine.push_back(c.tag_j);
   }
-  const int count = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<tagint> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
-    all.resize((size_t) offsets.back() + counts.back());
-  }
-  MPI_Gatherv(mine.data(), count, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT, 0,
-              world);
+  const std::vector<tagint> all = gather_on_rank0(mine, MPI_LMP_TAGINT, world);
   double result[2] = {0.0, 0.0};
   if (comm->me == 0) {
     std::map<tagint, int> degree;

@@ -53,7 +53,7 @@ void Jam::command(int narg, char **arg)
     error->all(FLERR, "jam requires an orthogonal box periodic in x, y and z");
   if (atom->natoms == 0) error->all(FLERR, "jam: there are no particles");
   fix->protocol.set_exponent(pair->energy_exponent());
-  relative_ftol = utils::strmatch(update->minimize_style, "^polyhedron/");
+  relative_ftol = dynamic_cast<MinPolyhedron *>(update->minimize) != nullptr;
   if (fix->ftol > 0.0 && !relative_ftol)
     error->all(FLERR, "jam: fix {} ftol is a residual relative to the mean contact force, which only "
                "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
@@ -138,7 +138,8 @@ void Jam::add_helpers()
 
 void Jam::remove_helpers()
 {
-  for (const char *name : {"pe", "press", "contacts", "phi", "residual"}) input->one(fmt::format("uncompute {}{}", prefix, name));
+  for (const char *name : {"pe", "press", "contacts", "phi", "residual"})
+    input->one(fmt::format("uncompute {}{}", prefix, name));
   input->one(fmt::format("variable {}emean delete", prefix));
 }
 
@@ -156,16 +157,15 @@ void Jam::apply_strain(double volumetric)
 /* ----------------------------------------------------------------------
    the minimizer to equilibrium (relative energy change below etol, and
    with the POLYHEDRON min styles the relative residual below fix jam's
-   ftol) or
-   until the mean energy falls below halt_energy
+   ftol) or until the mean energy falls below halt_energy
 ------------------------------------------------------------------------- */
 
 void Jam::relax(double halt_energy, double etol)
 {
   input->one(fmt::format("fix {}halt all halt 1 v_{}emean < {:.17g} error continue message no", prefix, prefix,
                          halt_energy));
-  input->one(fmt::format("minimize {:.17g} {:.17g} {} {}", etol, relative_ftol ? fix->relative_ftol() : 0.0, fix->maxiter,
-                         fix->maxeval));
+  input->one(fmt::format("minimize {:.17g} {:.17g} {} {}", etol, relative_ftol ? fix->relative_ftol() : 0.0,
+                         fix->maxiter, fix->maxeval));
   input->one(fmt::format("unfix {}halt", prefix));
 }
 

@@ -11,8 +11,10 @@
 
 #include "atom.h"
 #include "error.h"
+#include "output.h"
 #include "pair_polyhedron_overlap.h"
 #include "polyhedron_rotation.h"
+#include "timer.h"
 #include "update.h"
 
 #include <cfloat>
@@ -87,6 +89,20 @@ bool MinPolyhedron::overlaps_below_precision()
   double local = pair->largest_overlap(), global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
   return global < DBL_EPSILON;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int MinPolyhedron::finish_step(bigint ntimestep)
+{
+  if (overlaps_below_precision()) return ZEROFORCE;
+  if (neval >= update->max_eval) return MAXEVAL;
+  if (output->next == ntimestep) {
+    timer->stamp();
+    output->write(ntimestep);
+    timer->stamp(Timer::OUTPUT);
+  }
+  return KEEP_GOING;
 }
 
 /* ---------------------------------------------------------------------- */

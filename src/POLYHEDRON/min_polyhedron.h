@@ -43,6 +43,9 @@ class MinPolyhedron : public Min {
   int converged_code() const;
   // every overlap V / (V_i + V_j) is below DBL_EPSILON: the energy is zero to precision
   bool overlaps_below_precision();
+  // after a step that did not converge: ZEROFORCE, MAXEVAL or KEEP_GOING, and thermo/dump output
+  static constexpr int KEEP_GOING = -1;
+  int finish_step(bigint ntimestep);
 };
 
 }    // namespace LAMMPS_NS

@@ -23,7 +23,6 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_minimize.h"
-#include "output.h"
 #include "pair_polyhedron_overlap.h"
 #include "timer.h"
 #include "update.h"
@@ -227,14 +226,8 @@ int MinPolyhedronFire::iterate(int maxiter)
     // an energy change means something only once the dynamics run freely after a reset
     const bool settled = update->etol <= 0.0 || ntimestep - last_negative > delaystep;
     if (settled && converged(eprevious, ecurrent, residual())) return converged_code();
-    if (overlaps_below_precision()) return ZEROFORCE;
-    if (neval >= update->max_eval) return MAXEVAL;
-
-    if (output->next == ntimestep) {
-      timer->stamp();
-      output->write(ntimestep);
-      timer->stamp(Timer::OUTPUT);
-    }
+    const int stop = finish_step(ntimestep);
+    if (stop != KEEP_GOING) return stop;
   }
   return MAXITER;
 }

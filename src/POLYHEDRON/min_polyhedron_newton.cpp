@@ -25,6 +25,7 @@
 #include "fix.h"
 #include "modify.h"
 #include "output.h"
+#include "gather_on_rank0.h"
 #include "pair_polyhedron_overlap.h"
 #include "thermo.h"
 #include "timer.h"
@@ -123,15 +124,7 @@ void MinPolyhedronNewton::gather_hessian()
 {
   pair->hessian_triplets(triplets);
   hessians++;
-  const int mine = (int) triplets.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
-    all.resize((size_t) offsets.back() + counts.back());
-  }
-  MPI_Gatherv(triplets.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, world);
+  const std::vector<double> all = gather_on_rank0(triplets, MPI_DOUBLE, world);
   if (comm->me == 0) {
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(all.size() / 3);
@@ -243,13 +236,14 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
 {
   alpha_final = 0.0;
   double last_before = ecurrent, last_after = ecurrent;    // energies around the last accepted step
+  double residual = relative_residual();                    // of the current state
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     const bigint ntimestep = ++update->ntimestep;
     niter++;
     if (fnorm_sqr() == 0.0) return ZEROFORCE;
 
-    const double before = ecurrent, residual_before = relative_residual();
+    const double before = ecurrent, residual_before = residual;
     gather_gradient();
     gather_hessian();
     bool accepted = false;
@@ -285,16 +279,11 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     }
     eprevious = last_before = before;
     last_after = ecurrent;
+    residual = residual_after;
     floor_estimate = precision_floor();
     if (converged(before, ecurrent, residual_after, floor_estimate)) return converged_code();
-    if (overlaps_below_precision()) return ZEROFORCE;
-    if (neval >= update->max_eval) return MAXEVAL;
-
-    if (output->next == ntimestep) {
-      timer->stamp();
-      output->write(ntimestep);
-      timer->stamp(Timer::OUTPUT);
-    }
+    const int stop = finish_step(ntimestep);
+    if (stop != KEEP_GOING) return stop;
   }
   return MAXITER;
 }

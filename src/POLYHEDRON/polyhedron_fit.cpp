@@ -118,27 +118,29 @@ namespace {
     return fit_line(d, p);
   }
 
-  // beta (energy) or Z_J (contacts) fits at a given phi_J: states at or below it are left out
-  LineFit energy_fit(const std::vector<State> &w, double phi_j)
+  // a line through (x(phi - phi_J), y(state)) over the states above phi_J
+  template <class X, class Y> LineFit fit_above(const std::vector<State> &w, double phi_j, X x_of, Y y_of)
   {
     std::vector<double> x, y;
     for (const State &s : w)
       if (s.phi > phi_j) {
-        x.push_back(std::log(s.phi - phi_j));
-        y.push_back(std::log(s.energy));
+        x.push_back(x_of(s.phi - phi_j));
+        y.push_back(y_of(s));
       }
     return fit_line(x, y);
   }
 
+  // beta: log E against log(phi - phi_J)
+  LineFit energy_fit(const std::vector<State> &w, double phi_j)
+  {
+    return fit_above(w, phi_j, [](double dphi) { return std::log(dphi); },
+                     [](const State &s) { return std::log(s.energy); });
+  }
+
+  // Z_J: Z against (phi - phi_J)^(1/2)
   LineFit contact_fit(const std::vector<State> &w, double phi_j)
   {
-    std::vector<double> x, y;
-    for (const State &s : w)
-      if (s.phi > phi_j) {
-        x.push_back(std::sqrt(s.phi - phi_j));
-        y.push_back(s.z);
-      }
-    return fit_line(x, y);
+    return fit_above(w, phi_j, [](double dphi) { return std::sqrt(dphi); }, [](const State &s) { return s.z; });
   }
 
   // half-width of the fit's own interval and of the shift when phi_J moves by +-dphi, combined
@@ -171,12 +173,9 @@ JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double>
   const std::vector<State> w = window(states, WINDOW, LEAST);
   fit.threshold = threshold_fit(w);
   if (!fit.threshold.valid()) return fit;
-  fit.phi_low = w.back().phi;
-  fit.phi_high = w.front().phi;
-  for (const State &s : w) {
-    fit.phi_low = std::min(fit.phi_low, s.phi);
-    fit.phi_high = std::max(fit.phi_high, s.phi);
-  }
+  const auto range = std::minmax_element(w.begin(), w.end(), [](const State &a, const State &b) { return a.phi < b.phi; });
+  fit.phi_low = range.first->phi;
+  fit.phi_high = range.second->phi;
 
   fit.phi_j = fit.threshold.intercept;
   for (double other : {WIDER, NARROWER}) {

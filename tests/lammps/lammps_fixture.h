@@ -6,8 +6,10 @@
 #include "atom.h"
 #include "atom_vec_polyhedron.h"
 #include "exceptions.h"
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
+#include "pair.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -49,6 +51,15 @@ class LammpsTest : public ::testing::Test {
   }
 
   void command(const std::string &line) { lmp->input->one(line); }
+
+  // the pair energy of the current state, summed over ranks (one zero-step run)
+  double energy()
+  {
+    command("run 0 post no");
+    double e = lmp->force->pair->eng_vdwl, total = 0.0;
+    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return total;
+  }
 
   // Runs the command and returns the LAMMPS error message, or "" when it succeeds.
   std::string error_of(const std::string &line)

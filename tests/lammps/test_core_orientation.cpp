@@ -49,13 +49,6 @@ class CoreOrientation : public LammpsTest {
     command("thermo_modify norm no");
   }
 
-  double energy()
-  {
-    command("run 0 post no");
-    double e = lmp->force->pair->eng_vdwl, total = 0.0;
-    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return total;
-  }
 
   std::map<int, Quaternion> quaternions()
   {

@@ -53,13 +53,6 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
     command("create_atoms 1 box");
   }
 
-  double energy()
-  {
-    command("run 0 post no");
-    double e = lmp->force->pair->eng_vdwl, total = 0.0;
-    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return total;
-  }
 
   double residual()
   {

@@ -52,14 +52,6 @@ class PairPolyhedronOverlap : public LammpsTest {
     command("min_modify line forcezero");
   }
 
-  double energy()
-  {
-    command("run 0 post no");
-    double e = lmp->force->pair->eng_vdwl;
-    double total = 0.0;
-    MPI_Allreduce(&e, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return total;
-  }
 
   Snapshot snapshot()
   {
