@@ -20,6 +20,9 @@ option(POLYHEDRON_BENCH "Build the POLYHEDRON benchmarks (needs Google Benchmark
 option(BUILD_MPI "Build LAMMPS with MPI" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# CHOLMOD (SuiteSparse) factors the Newton minimizer's sparse Hessians (Debian: libsuitesparse-dev)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 set(POLYHEDRON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/POLYHEDRON)
 
 # The geometry kernel: plain C++17 + Eigen, no LAMMPS types (files named polyhedron_*), for the
@@ -27,7 +30,8 @@ set(POLYHEDRON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/POLYHEDRON)
 file(GLOB KERNEL_SOURCES ${POLYHEDRON_DIR}/polyhedron_*.cpp)
 add_library(polyhedron_kernel STATIC ${KERNEL_SOURCES})
 target_include_directories(polyhedron_kernel PUBLIC ${POLYHEDRON_DIR})
-target_link_libraries(polyhedron_kernel PUBLIC Eigen3::Eigen)
+target_include_directories(polyhedron_kernel PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(polyhedron_kernel PUBLIC Eigen3::Eigen ${CHOLMOD_LIBRARY})
 target_compile_features(polyhedron_kernel PUBLIC cxx_std_17)
 set_target_properties(polyhedron_kernel PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
 
@@ -38,8 +42,8 @@ add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
 
 file(GLOB PACKAGE_SOURCES ${POLYHEDRON_DIR}/*.cpp)
 target_sources(lammps PRIVATE ${PACKAGE_SOURCES})
-target_include_directories(lammps PRIVATE ${POLYHEDRON_DIR})
-target_link_libraries(lammps PRIVATE Eigen3::Eigen)
+target_include_directories(lammps PRIVATE ${POLYHEDRON_DIR} ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(lammps PRIVATE Eigen3::Eigen ${CHOLMOD_LIBRARY})
 set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 include(cmake/InstalledPackages.cmake)
 list_polyhedron_as_installed(${CMAKE_CURRENT_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)

@@ -6,7 +6,7 @@ target_compile_definitions(bench_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CM
 
 add_executable(bench_pair bench_pair.cpp)
 target_link_libraries(bench_pair PRIVATE lammps Eigen3::Eigen benchmark::benchmark)
-target_include_directories(bench_pair PRIVATE ${POLYHEDRON_DIR})
+target_include_directories(bench_pair PRIVATE ${POLYHEDRON_DIR} ${CHOLMOD_INCLUDE_DIR})
 target_compile_definitions(bench_pair PRIVATE POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(accuracy_overlap accuracy_overlap.cpp ${CMAKE_SOURCE_DIR}/tests/kernel/shape_corpus.cpp)

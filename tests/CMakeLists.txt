@@ -6,7 +6,7 @@ find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 add_executable(test_polyhedron_kernel
   kernel/shape_corpus.cpp kernel/test_polyhedron_shape.cpp kernel/test_polyhedron_overlap.cpp
   kernel/test_polyhedron_fit.cpp kernel/test_polyhedron_rotation.cpp kernel/test_polyhedron_protocol.cpp
-  kernel/test_polyhedron_hessian.cpp)
+  kernel/test_polyhedron_hessian.cpp kernel/test_polyhedron_trust_region.cpp kernel/test_polyhedron_modes.cpp)
 target_link_libraries(test_polyhedron_kernel PRIVATE polyhedron_kernel GTest::gtest_main GTest::gmock ${QHULL_R_LIBRARY})
 target_compile_definitions(test_polyhedron_kernel PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
 gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
@@ -14,9 +14,10 @@ gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
 # Style tests: a real LAMMPS library instance per test.
 add_executable(test_polyhedron_styles lammps/test_main.cpp lammps/test_atom_style_polyhedron.cpp
   lammps/test_core_orientation.cpp lammps/test_pair_polyhedron_overlap.cpp lammps/test_fix_jam.cpp
-  lammps/test_torque_harness.cpp lammps/test_min_polyhedron.cpp lammps/test_command_fuzz.cpp)
+  lammps/test_torque_harness.cpp lammps/test_min_polyhedron.cpp lammps/test_command_fuzz.cpp
+  lammps/test_normal_modes.cpp)
 target_link_libraries(test_polyhedron_styles PRIVATE lammps Eigen3::Eigen GTest::gtest GTest::gmock)
-target_include_directories(test_polyhedron_styles PRIVATE ${POLYHEDRON_DIR})
+target_include_directories(test_polyhedron_styles PRIVATE ${POLYHEDRON_DIR} ${CHOLMOD_INCLUDE_DIR})
 target_compile_definitions(test_polyhedron_styles PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials"
   POLYHEDRON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set(STYLE_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/style_tests)

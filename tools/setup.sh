@@ -12,7 +12,7 @@ lammps_debian_version=20250204+dfsg.1-2
 lammps_tree_name=lammps-4Feb2025
 
 debian_packages=(g++ cmake ninja-build ccache pkg-config dpkg-dev xz-utils patch
-  openmpi-bin libopenmpi-dev libeigen3-dev libqhull-dev libyaml-dev
+  openmpi-bin libopenmpi-dev libeigen3-dev libsuitesparse-dev libqhull-dev libyaml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-scipy python3-matplotlib)
 

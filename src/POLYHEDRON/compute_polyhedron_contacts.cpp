@@ -15,11 +15,12 @@
 #include "force.h"
 #include "gather_on_rank0.h"
 #include "pair_polyhedron_overlap.h"
+#include "polyhedron_modes.h"
 #include "update.h"
 
 #include <algorithm>
 #include <map>
-#include <set>
+#include <utility>
 
 using namespace LAMMPS_NS;
 
@@ -103,30 +104,19 @@ void ComputePolyhedronContacts::backbone_contacts(const std::vector<PolyhedronCo
   const std::vector<tagint> all = gather_on_rank0(mine, MPI_LMP_TAGINT, world);
   double result[2] = {0.0, 0.0};
   if (comm->me == 0) {
-    std::map<tagint, int> degree;
-    for (tagint t : all) degree[t]++;
-    std::set<tagint> removed;
-    bool pruned = true;
-    while (pruned) {
-      pruned = false;
-      for (auto &[tag, d] : degree)
-        if (!removed.count(tag) && d < RATTLER_CONTACTS) {
-          removed.insert(tag);
-          pruned = true;
-        }
-      if (!pruned) break;
-      for (auto &[tag, d] : degree) d = 0;
-      for (size_t n = 0; n + 1 < all.size(); n += 2)
-        if (!removed.count(all[n]) && !removed.count(all[n + 1])) {
-          degree[all[n]]++;
-          degree[all[n + 1]]++;
-        }
+    // particles by index in order of first contact (the graph's own numbering)
+    std::map<tagint, int> index;
+    std::vector<std::pair<int, int>> pairs;
+    for (size_t n = 0; n + 1 < all.size(); n += 2) {
+      const int a = index.emplace(all[n], (int) index.size()).first->second;
+      const int b = index.emplace(all[n + 1], (int) index.size()).first->second;
+      pairs.emplace_back(a, b);
     }
-    double kept_contacts = 0.0;
-    for (auto &[tag, d] : degree)
-      if (!removed.count(tag)) kept_contacts += d;
+    const std::vector<bool> rattler = PolyGeom::find_rattlers((int) index.size(), pairs, RATTLER_CONTACTS);
+    double kept_contacts = 0.0, particles = 0.0;
+    for (const auto &[a, b] : pairs) kept_contacts += 2.0 * (!rattler[a] && !rattler[b]);
+    for (bool r : rattler) particles += !r;
     // particles without any contact are rattlers too
-    const double particles = (double) degree.size() - (double) removed.size();
     result[0] = particles > 0.0 ? kept_contacts / particles : 0.0;
     result[1] = (double) atom->natoms - particles;
   }

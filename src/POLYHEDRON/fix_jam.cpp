@@ -186,7 +186,7 @@ PolyGeom::JammingFit FixJam::fit(bool backbone) const
   std::size_t first = 0;
   for (std::size_t k = 0; k < history.size(); k++)
     if (history[k].stage == (int) PolyGeom::JamStage::CONSOLIDATE) first = k + 1;
-  std::vector<double> phi, e, d, z;
+  std::vector<double> phi, e, d, z, p;
   for (std::size_t k = first; k < history.size(); k++) {
     const JamRecord &r = history[k];
     if (r.stage != (int) PolyGeom::JamStage::EXPAND || r.undone || !in_equilibrium(r)) continue;
@@ -194,8 +194,9 @@ PolyGeom::JammingFit FixJam::fit(bool backbone) const
     e.push_back(r.energy);
     d.push_back(r.depth);
     z.push_back(backbone ? r.z_backbone : r.z[0]);
+    p.push_back(r.pressure);
   }
-  return PolyGeom::fit_jamming(phi, e, d, z);
+  return PolyGeom::fit_jamming(phi, e, d, z, p);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -240,12 +241,13 @@ void FixJam::write_results() const
   };
   utils::logmesg(lmp,
                  "jam results: phi_J = {}{} ({} states, phi {:.6f} to {:.6f}, 95%), beta = {}, Z_J = {} "
-                 "(without rattlers {})\n",
+                 "(without rattlers {}), pressure exponent = {}\n",
                  logged(f.threshold, f.phi_j, f.phi_j_ci95, "{:.6f} +- {:.6f}"),
                  f.bounded ? " (bounded by the lowest jammed state)" : "", f.threshold.points, f.phi_low,
                  f.phi_high, logged(f.energy, f.beta, f.beta_ci95, "{:.3f} +- {:.3f}"),
                  logged(f.contacts, f.z_j, f.z_j_ci95, "{:.3f} +- {:.3f}"),
-                 logged(fb.contacts, fb.z_j, fb.z_j_ci95, "{:.3f} +- {:.3f}"));
+                 logged(fb.contacts, fb.z_j, fb.z_j_ci95, "{:.3f} +- {:.3f}"),
+                 logged(f.pressure, f.p_exponent, f.p_exponent_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
   auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
@@ -262,6 +264,7 @@ void FixJam::write_results() const
   out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.beta, f.beta_ci95));
   out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.z_j, f.z_j_ci95));
   out << fmt::format("  \"Z_J_no_rattlers\": {},\n", fitted(fb.contacts, fb.z_j, fb.z_j_ci95));
+  out << fmt::format("  \"p_exponent\": {},\n", fitted(f.pressure, f.p_exponent, f.p_exponent_ci95));
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
                      "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "

@@ -8,19 +8,21 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   Levenberg-Marquardt on the exact-gradient, difference-quotient Hessian:
-   solve (H + lambda hbar I) p = -g in (x, u = D theta) per particle (hbar:
-   mean positive diagonal of H), accept p when the energy drops (or, where
-   the drop is below rounding, when the residual drops), and adapt lambda
-   to how well the quadratic model predicted the drop (Nielsen's rule).
-   Near a minimum this converges quadratically whatever the conditioning,
-   which near jamming is what defeats first-order methods.
+   Newton's method in a trust region on the exact-gradient,
+   difference-quotient Hessian, in (x, u = D theta) per particle: the step
+   minimizes the quadratic model within a radius (PolyGeom::trust_region_step,
+   which also leaves saddles along their negative curvature); it is accepted
+   when the energy drops (or, where the drop is below rounding, when the
+   residual drops), and the radius follows how well the model predicted the
+   drop. Near a minimum this converges quadratically whatever the
+   conditioning, which near jamming is what defeats first-order methods.
 ------------------------------------------------------------------------- */
 
 #include "min_polyhedron_newton.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
 #include "modify.h"
@@ -31,26 +33,26 @@
 #include "timer.h"
 #include "update.h"
 
-#include <Eigen/SparseCholesky>
-
 #include <cfloat>
 #include <climits>
 #include <cmath>
 
 using namespace LAMMPS_NS;
 
-// energy changes this small relative to the energy are rounding, not a trend
-static constexpr double ENERGY_RESOLUTION = 1.0e-14;
-static constexpr double INITIAL_DAMPING = 1.0e-3;
-static constexpr double LARGEST_DAMPING = 1.0e12;
-// keeps rounding-level gradients along exact zero modes (a rigid translation of the packing) from
-// turning into long steps
-static constexpr double SMALLEST_DAMPING = 1.0e-10;
+// energy changes this small relative to the energy are rounding, not a trend (near jamming the
+// overlap volumes' rounding reaches a few 1e-12 of the energy)
+static constexpr double ENERGY_RESOLUTION = 1.0e-11;
+// relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
+// rigid translation of the packing)
+static constexpr double ZERO_MODE_SHIFT = 1.0e-10;
+// relative to the mean diagonal of H: negative eigenvalues closer to zero may be the error of the
+// difference-quotient Hessian (about 1e-8 of its entries)
+static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), damping(INITIAL_DAMPING), growth(2.0), hessians(0), stiffest(0.0)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0)
 {
 }
 
@@ -61,9 +63,12 @@ void MinPolyhedronNewton::init()
   MinPolyhedron::init();
   if (6.0 * (double) atom->natoms > (double) INT_MAX)
     error->all(FLERR, "min_style polyhedron/newton: {} particles are too many for one Hessian", atom->natoms);
-  damping = INITIAL_DAMPING;
-  growth = 2.0;
+  radius = dmax;
   hessians = 0;
+  saddles = 0;
+  extensions = 0;
+  saddles_left = 0;
+  saddle_shift = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -112,7 +117,7 @@ void MinPolyhedronNewton::gather_gradient()
       local[at + 3 + k] = -torque[i][k] / d;
     }
   }
-  gradient.assign(comm->me == 0 ? ndof : 0, 0.0);
+  gradient.setZero(comm->me == 0 ? ndof : 0);
   MPI_Reduce(local.data(), gradient.data(), ndof, MPI_DOUBLE, MPI_SUM, 0, world);
 }
 
@@ -124,6 +129,7 @@ void MinPolyhedronNewton::gather_hessian()
 {
   pair->hessian_triplets(triplets);
   hessians++;
+  model.reset();
   const std::vector<double> all = gather_on_rank0(triplets, MPI_DOUBLE, world);
   if (comm->me == 0) {
     std::vector<Eigen::Triplet<double>> entries;
@@ -156,50 +162,57 @@ double MinPolyhedronNewton::precision_floor()
 }
 
 /* ----------------------------------------------------------------------
-   rank 0 solves (H + lambda hbar I) p = -g, raising lambda until the
-   matrix is positive definite; no dof moves more than dmax. Everyone gets
-   p, the predicted energy drop -(g.p + p.H.p / 2) and lambda.
+   rank 0 finds the trust-region step within radius, no dof moving more
+   than dmax. Everyone gets it, its length and the predicted energy drop.
 ------------------------------------------------------------------------- */
 
-bool MinPolyhedronNewton::solve_step(double &predicted)
+bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
 {
-  double header[3] = {0.0, 0.0, damping};    // solved, predicted drop, damping
+  double header[4] = {0.0, 0.0, 0.0, 0.0};    // solved, predicted drop, length, saddle
   if (comm->me == 0) {
-    const Eigen::Map<const Eigen::VectorXd> g(gradient.data(), ndof);
-    const Eigen::VectorXd diagonal = hessian.diagonal();
-    double sum = 0.0;
-    int positive = 0;
-    for (int k = 0; k < ndof; k++)
-      if (diagonal[k] > 0.0) {
-        sum += diagonal[k];
-        positive++;
-      }
-    const double hbar = positive ? sum / positive : 1.0;
-    Eigen::SparseMatrix<double> identity(ndof, ndof);
-    identity.setIdentity();
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    for (; damping <= LARGEST_DAMPING; damping *= 10.0) {
-      ldlt.compute(hessian + (damping * hbar) * identity);
-      if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0.0) break;
+    if (!model) {
+      model = std::make_unique<PolyGeom::TrustRegionModel>(hessian, gradient, ZERO_MODE_SHIFT * mean_diagonal(),
+                                                           saddle_shift);
+      if (model->indefinite()) saddle_shift = model->smallest_shift();
     }
-    if (damping <= LARGEST_DAMPING) {
-      Eigen::VectorXd p = ldlt.solve(-g);
+    if (model->solvable()) {
+      PolyGeom::TrustRegionStep trust = model->step(radius);
+      Eigen::VectorXd &p = trust.p;
       const double largest = p.cwiseAbs().maxCoeff();
       if (largest > dmax) p *= dmax / largest;
       header[0] = 1.0;
-      header[1] = -(g.dot(p) + 0.5 * p.dot(hessian * p));
+      header[1] = -(gradient.dot(p) + 0.5 * p.dot(hessian * p));
       // in the units of Min's energies, which follow thermo_modify norm
       if (output->thermo->normflag) header[1] /= (double) atom->natoms;
+      header[2] = p.norm();
+      header[3] = model->indefinite() ? 1.0 : 0.0;
       Eigen::Map<Eigen::VectorXd>(step.data(), ndof) = p;
     }
-    header[2] = damping;
   }
-  MPI_Bcast(header, 3, MPI_DOUBLE, 0, world);
-  damping = header[2];
+  MPI_Bcast(header, 4, MPI_DOUBLE, 0, world);
   if (header[0] == 0.0) return false;
   MPI_Bcast(step.data(), ndof, MPI_DOUBLE, 0, world);
   predicted = header[1];
+  length = header[2];
+  indefinite = header[3] != 0.0;
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   mean positive diagonal entry of the Hessian on rank 0: its scale
+------------------------------------------------------------------------- */
+
+double MinPolyhedronNewton::mean_diagonal() const
+{
+  const Eigen::VectorXd diagonal = hessian.diagonal();
+  double sum = 0.0;
+  int positive = 0;
+  for (int k = 0; k < ndof; k++)
+    if (diagonal[k] > 0.0) {
+      sum += diagonal[k];
+      positive++;
+    }
+  return positive ? sum / positive : 1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -224,10 +237,98 @@ int MinPolyhedronNewton::iterate(int maxiter)
   const int stop = newton_iterations(maxiter);
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "  polyhedron/newton: {} Hessians (each 24 pair-gradient calls per touching pair), final "
-                   "damping {:.3g}, residual floor of double-precision coordinates {:.3g}\n",
-                   hessians, damping, floor_estimate);
+                   "  polyhedron/newton: {} Hessians (each 24 pair-gradient calls per touching pair), {} "
+                   "of them indefinite, {} steps stretched past the trust radius, {} saddles left, final radius "
+                   "{:.3g}, residual floor of double-precision coordinates {:.3g}\n",
+                   hessians, saddles, extensions, saddles_left, radius, floor_estimate);
   return stop;
+}
+
+/* ----------------------------------------------------------------------
+   the usual trust-region rule (Nocedal and Wright, Algorithm 4.1) for a
+   step of this length whose actual over predicted drop was rho
+------------------------------------------------------------------------- */
+
+void MinPolyhedronNewton::update_radius(double rho, double length)
+{
+  if (rho < 0.25)
+    radius = 0.25 * length;
+  else if (rho > 0.5 && length > 0.9 * radius)
+    radius = 2.0 * radius;
+}
+
+/* ----------------------------------------------------------------------
+   an accepted step that the radius cut short is stretched: the step for
+   twice the radius replaces it while the energy keeps falling. One force
+   evaluation per try against 24 per touching pair for a new Hessian, so
+   a model that holds further than the radius rule trusts is used there
+   (in long rearrangements the rule alone leaves the radius stuck).
+------------------------------------------------------------------------- */
+
+void MinPolyhedronNewton::extend_step(double reach, double &residual)
+{
+  const std::vector<double> accepted_step = step;
+  std::vector<double> best_step = step;
+  double best = ecurrent;
+  const double updated = radius;    // the radius rule's verdict on the accepted step
+  while (neval < update->max_eval) {
+    radius = 2.0 * reach;
+    move_by(-1.0);
+    double predicted = 0.0, length = 0.0;
+    if (!solve_step(predicted, length) || length < 1.05 * reach) {
+      // no longer step: the forces of the best state are still those in atom->f
+      step = best_step;
+      move_by(1.0);
+      break;
+    }
+    move_by(1.0);
+    ecurrent = energy_force(0);
+    neval++;
+    if (ecurrent < best) {
+      best = ecurrent;
+      best_step = step;
+      reach = length;
+      residual = relative_residual();
+      if (length < 0.9 * radius) break;    // the Newton step itself
+      continue;
+    }
+    move_by(-1.0);
+    step = best_step;
+    move_by(1.0);
+    ecurrent = energy_force(0);
+    neval++;
+    break;
+  }
+  if (best_step != accepted_step) extensions++;
+  // a longer step that failed says where the energy turns up, not that the model is poor
+  radius = MAX(updated, reach);
+}
+
+/* ----------------------------------------------------------------------
+   a state that meets the criteria is a minimum only where the Hessian has
+   no negative curvature beyond its own difference-quotient error; at a
+   saddle the next iteration's step (on the Hessian built here) leaves it
+------------------------------------------------------------------------- */
+
+bool MinPolyhedronNewton::at_saddle()
+{
+  gather_gradient();
+  gather_hessian();
+  hessian_current = true;
+  int saddle = 0;
+  if (comm->me == 0) saddle = PolyGeom::has_negative_curvature(hessian, CURVATURE_RESOLUTION * mean_diagonal());
+  MPI_Bcast(&saddle, 1, MPI_INT, 0, world);
+  if (saddle) saddles_left++;
+  return saddle != 0;
+}
+
+/* ----------------------------------------------------------------------
+   steps shorter than the rounding of the coordinates change nothing
+------------------------------------------------------------------------- */
+
+double MinPolyhedronNewton::smallest_radius() const
+{
+  return DBL_EPSILON * MAX(MAX(domain->xprd, domain->yprd), domain->zprd);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -235,6 +336,7 @@ int MinPolyhedronNewton::iterate(int maxiter)
 int MinPolyhedronNewton::newton_iterations(int maxiter)
 {
   alpha_final = 0.0;
+  hessian_current = false;
   double last_before = ecurrent, last_after = ecurrent;    // energies around the last accepted step
   double residual = relative_residual();                    // of the current state
   for (int iter = 0; iter < maxiter; iter++) {
@@ -244,30 +346,37 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     if (fnorm_sqr() == 0.0) return ZEROFORCE;
 
     const double before = ecurrent, residual_before = residual;
-    gather_gradient();
-    gather_hessian();
-    bool accepted = false;
+    if (!hessian_current) {
+      gather_gradient();
+      gather_hessian();
+    }
+    hessian_current = false;
+    bool accepted = false, extendable = false;
+    double accepted_length = 0.0;
     double residual_after = residual_before;
     while (!accepted) {
-      double predicted = 0.0;
-      if (!solve_step(predicted)) break;
+      double predicted = 0.0, length = 0.0;
+      if (!solve_step(predicted, length)) break;
       move_by(1.0);
       ecurrent = energy_force(0);
       neval++;
       residual_after = relative_residual();
       const double drop = before - ecurrent;
-      accepted = fabs(drop) > ENERGY_RESOLUTION * fabs(before) ? drop > 0.0 : residual_after < residual_before;
-      if (accepted) {
-        const double rho = predicted > 0.0 ? drop / predicted : 0.0;
-        damping = MAX(SMALLEST_DAMPING, damping * MAX(1.0 / 3.0, 1.0 - pow(2.0 * rho - 1.0, 3.0)));
-        growth = 2.0;
-        break;
-      }
+      const bool resolved = fabs(drop) > ENERGY_RESOLUTION * fabs(before);
+      accepted = resolved ? drop > 0.0 : residual_after < residual_before;
+      extendable = accepted && resolved && length > 0.9 * radius;
+      accepted_length = length;
+      if (resolved)
+        update_radius(predicted > 0.0 ? drop / predicted : 0.0, length);
+      else
+        // below the energy's resolution only the residual tells: longer while it falls
+        radius = accepted ? MAX(radius, 2.0 * length) : 0.25 * length;
+      if (accepted) break;
       move_by(-1.0);
-      damping *= growth;
-      growth *= 2.0;
-      if (neval >= update->max_eval || damping > LARGEST_DAMPING) break;
+      if (neval >= update->max_eval || radius < smallest_radius()) break;
     }
+    if (extendable) extend_step(accepted_length, residual_after);
+    if (indefinite) saddles++;
     if (!accepted) {
       // back where the last accepted step left it: forces of that state for the caller
       ecurrent = energy_force(0);
@@ -281,7 +390,7 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     last_after = ecurrent;
     residual = residual_after;
     floor_estimate = precision_floor();
-    if (converged(before, ecurrent, residual_after, floor_estimate)) return converged_code();
+    if (converged(before, ecurrent, residual_after, floor_estimate) && !at_saddle()) return converged_code();
     const int stop = finish_step(ntimestep);
     if (stop != KEEP_GOING) return stop;
   }

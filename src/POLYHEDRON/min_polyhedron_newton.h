@@ -18,7 +18,9 @@ MinimizeStyle(polyhedron/newton,MinPolyhedronNewton);
 
 #include "min_polyhedron.h"
 
-#include <Eigen/SparseCore>
+#include "polyhedron_trust_region.h"
+
+#include <memory>
 
 #include <vector>
 
@@ -38,16 +40,29 @@ class MinPolyhedronNewton : public MinPolyhedron {
 
  private:
   int ndof;                    // 6 per particle, by atom ID
-  double damping, growth;      // Levenberg-Marquardt lambda (relative to the mean diagonal) and its growth
+  double radius;               // trust radius (2-norm over all dofs)
   bigint hessians;             // Hessians built in this minimization
+  bigint saddles;              // of them, indefinite ones
+  bigint extensions;           // accepted steps stretched past the radius
+  bigint saddles_left;         // states that met the criteria but were saddles
+  bool indefinite;             // the last step's Hessian was
+  bool hessian_current;        // gradient and Hessian are those of the current state
+  double saddle_shift;         // rank 0: the shift of the last indefinite step, where the next search starts
   double stiffest;             // largest diagonal entry of the last Hessian
-  std::vector<double> gradient, step, triplets;    // gradient, step: all dofs on rank 0 (step: everywhere)
+  std::vector<double> step, triplets;                // step: all dofs, everywhere
+  Eigen::VectorXd gradient;                          // rank 0
   Eigen::SparseMatrix<double> hessian;               // rank 0
+  std::unique_ptr<PolyGeom::TrustRegionModel> model;    // rank 0: the factored model of the last Hessian
 
   int newton_iterations(int maxiter);
   void gather_gradient();
   void gather_hessian();
-  bool solve_step(double &predicted);
+  bool solve_step(double &predicted, double &length);
+  double mean_diagonal() const;
+  void update_radius(double rho, double length);
+  void extend_step(double reach, double &residual);
+  double smallest_radius() const;
+  bool at_saddle();
   void move_by(double sign);
   double precision_floor();
 };

@@ -464,7 +464,7 @@ double PairPolyhedronOverlap::memory_usage()
    energy does. Without rotations only the centroid blocks are computed.
 ------------------------------------------------------------------------- */
 
-int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets)
+int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool stiffness_only)
 {
   triplets.clear();
   const int *type = atom->type;
@@ -483,8 +483,10 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets)
       const PolyGeom::PairEnergyLaw law{modulus[type[i]][type[j]], exponent};
       bool touching = false;
       try {
-        touching = pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]), pose(j), law, block,
-                                        rotate != 0);
+        touching = stiffness_only ? pair_hessian.stiffness(avec->shape(type[i]), pose_i, avec->shape(type[j]),
+                                                           pose(j), law, block, rotate != 0)
+                                  : pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]),
+                                                         pose(j), law, block, rotate != 0);
       } catch (std::exception &e) {
         error->one(FLERR, "Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
       }

@@ -76,8 +76,9 @@ class PairPolyhedronOverlap : public Pair {
   // a scale-free equilibrium measure (0 when nothing touches: then there is no force at all)
   static double relative_residual(double gradient_sqr_sum, double natoms, double force_sum, double touching);
   // this rank's share of the Hessian of the energy in 6 coordinates per particle, (x, u = D theta),
-  // particle with ID t at 6 (t - 1): (row, column, value) triplets, flat; returns the pairs done
-  int hessian_triplets(std::vector<double> &triplets);
+  // particle with ID t at 6 (t - 1): (row, column, value) triplets, flat; returns the pairs done.
+  // stiffness_only: the stiffness part d2E/dV2 grad V grad V^T alone (no pre-stress term)
+  int hessian_triplets(std::vector<double> &triplets, bool stiffness_only = false);
 
  protected:
   double exponent;      // m of E = Y V^m (V_i+V_j)^(1-m) / m

@@ -90,7 +90,7 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
 namespace {
 
   struct State {
-    double phi, energy, depth, z;
+    double phi, energy, depth, z, pressure;
   };
 
   // the states with d <= fraction d_0 (d_0: depth of the highest-phi state), or the `least`
@@ -137,6 +137,16 @@ namespace {
                      [](const State &s) { return std::log(s.energy); });
   }
 
+  // the pressure exponent: log p against log(phi - phi_J), over the states with p > 0
+  LineFit pressure_fit(const std::vector<State> &w, double phi_j)
+  {
+    std::vector<State> pressed;
+    for (const State &s : w)
+      if (s.pressure > 0.0) pressed.push_back(s);
+    return fit_above(pressed, phi_j, [](double dphi) { return std::log(dphi); },
+                     [](const State &s) { return std::log(s.pressure); });
+  }
+
   // Z_J: Z against (phi - phi_J)^(1/2)
   LineFit contact_fit(const std::vector<State> &w, double phi_j)
   {
@@ -159,14 +169,16 @@ namespace {
 }    // namespace
 
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
-                       const std::vector<double> &depth, const std::vector<double> &z)
+                       const std::vector<double> &depth, const std::vector<double> &z,
+                       const std::vector<double> &pressure)
 {
   constexpr double WINDOW = 0.25, WIDER = 0.5, NARROWER = 0.125;
   constexpr std::size_t LEAST = 4;
   JammingFit fit;
   std::vector<State> states;
   for (std::size_t k = 0; k < phi.size(); ++k)
-    if (depth[k] > 0.0 && energy[k] > 0.0) states.push_back({phi[k], energy[k], depth[k], z[k]});
+    if (depth[k] > 0.0 && energy[k] > 0.0)
+      states.push_back({phi[k], energy[k], depth[k], z[k], k < pressure.size() ? pressure[k] : 0.0});
   if (states.empty()) return fit;
   std::sort(states.begin(), states.end(), [](const State &a, const State &b) { return a.phi > b.phi; });
 
@@ -197,6 +209,12 @@ JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double>
     fit.beta = fit.energy.slope;
     fit.beta_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.energy.slope_ci95, energy_fit,
                                [](const LineFit &l) { return l.slope; });
+  }
+  fit.pressure = pressure_fit(w, fit.phi_j);
+  if (fit.pressure.valid()) {
+    fit.p_exponent = fit.pressure.slope;
+    fit.p_exponent_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.pressure.slope_ci95, pressure_fit,
+                                     [](const LineFit &l) { return l.slope; });
   }
   if (fit.contacts.valid()) {
     fit.z_j = fit.contacts.intercept;

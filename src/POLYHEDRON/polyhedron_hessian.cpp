@@ -22,6 +22,11 @@ double PairEnergyLaw::derivative(double volume, double volume_sum) const
   return modulus * std::pow(volume / volume_sum, exponent - 1.0);
 }
 
+double PairEnergyLaw::second_derivative(double volume, double volume_sum) const
+{
+  return modulus * (exponent - 1.0) / volume_sum * std::pow(volume / volume_sum, exponent - 2.0);
+}
+
 Pose perturbed(const Pose &p, int k, double s)
 {
   Pose moved = p;
@@ -46,6 +51,20 @@ bool PairHessian::gradient(const ConvexShape &a, const Pose &pa, const ConvexSha
     g.segment<3>(3) = de_dv * overlap_.grad_rotA;
     g.segment<3>(9) = de_dv * overlap_.grad_rotB;
   }
+  return true;
+}
+
+bool PairHessian::stiffness(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
+                            const PairEnergyLaw &law, Matrix12 &stiff, bool rotations)
+{
+  Vector12 g;
+  stiff.setZero();
+  if (!gradient(a, pa, b, pb, law, g, rotations)) return false;
+  const double vsum = a.volume + b.volume;
+  const double de_dv = law.derivative(overlap_.volume, vsum);
+  if (de_dv <= 0.0) return false;
+  const Vector12 grad_v = g / de_dv;
+  stiff = law.second_derivative(overlap_.volume, vsum) * grad_v * grad_v.transpose();
   return true;
 }
 

@@ -28,6 +28,7 @@ struct PairEnergyLaw {
   double exponent = 2.0;    // m
   double energy(double volume, double volume_sum) const;
   double derivative(double volume, double volume_sum) const;    // dE/dV
+  double second_derivative(double volume, double volume_sum) const;    // d2E/dV2
 };
 
 class PairHessian {
@@ -44,6 +45,11 @@ class PairHessian {
   // rotations only the centroid rows and columns are computed (the others are zero).
   bool hessian(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
                const PairEnergyLaw &law, Matrix12 &hess, bool rotations = true);
+
+  // the stiffness part of the Hessian, d2E/dV2 grad V grad V^T (exact: from the exact gradient);
+  // the rest, dE/dV grad grad V, is the pre-stress term, which vanishes with the overlap
+  bool stiffness(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb,
+                 const PairEnergyLaw &law, Matrix12 &stiff, bool rotations = true);
 
  private:
   OverlapCalculator calculator_;

@@ -67,6 +67,26 @@ TEST(PolyhedronFit, SyntheticExpansionRecoversThresholdExponentAndContactNumber)
   EXPECT_NEAR(fit.beta, 6.0, 1e-9);
   EXPECT_NEAR(fit.z_j, 8.6, 1e-9);
   EXPECT_FALSE(fit.bounded);
+  EXPECT_FALSE(fit.pressure.valid());    // no pressures given
+}
+
+TEST(PolyhedronFit, SyntheticPressuresGiveTheirExponent)
+{
+  // p = 0.7 (phi - 0.62)^5 (= dE/dphi for beta = 6), one state at zero pressure left out
+  std::vector<double> phi, e, d, z, p;
+  for (int k = 1; k <= 12; ++k) {
+    const double depth = 1e-3 * k;
+    phi.push_back(0.62 + 2.0 * depth);
+    d.push_back(depth);
+    e.push_back(3.0 * std::pow(phi.back() - 0.62, 6.0));
+    z.push_back(8.6);
+    p.push_back(k == 1 ? 0.0 : 0.7 * std::pow(phi.back() - 0.62, 5.0));
+  }
+  const JammingFit fit = fit_jamming(phi, e, d, z, p);
+  ASSERT_TRUE(fit.pressure.valid());
+  EXPECT_EQ(fit.pressure.points, 3);    // the window's 4 states but the one at p = 0
+  EXPECT_NEAR(fit.p_exponent, 5.0, 1e-9);
+  EXPECT_NEAR(std::exp(fit.pressure.intercept), 0.7, 1e-9);
 }
 
 namespace {

@@ -89,6 +89,36 @@ TEST(PairHessian, MatchesSecondDifferencesOfTheEnergy)
   }
 }
 
+TEST(PairHessian, AlignedCubesAlongTheBodyDiagonalMatchTheClosedForm)
+{
+  // aligned cubes of side L offset by d along each axis overlap in a cube: V = (L - d)^3, so with
+  // m = 2 and B moved by t along the unit diagonal n (d = d0 + t / sqrt 3)
+  //   E = V^2 / (2 * 2 L^3),  E'' = 2.5 (L - d)^4 / L^3,
+  // of which the stiffness part (Y / Vs) (dV/dt)^2 = 1.5 (L - d)^4 / L^3, the pre-stress part the rest
+  const auto &cube = PolyTest::platonic("cube");
+  const double side = std::cbrt(cube.volume);
+  PairEnergyLaw law{1.0, 2.0};
+  PairHessian ph;
+  for (double offset : {0.05, 0.3, 0.7}) {
+    const double d = offset * side;
+    Pose pa{Vec3::Zero(), PolyGeom::Quat::Identity()}, pb{Vec3(d, d, d), PolyGeom::Quat::Identity()};
+    PolyGeom::OverlapCalculator calc;
+    PolyGeom::Overlap ov;
+    ASSERT_TRUE(calc.compute(cube, pa, cube, pb, ov, PolyGeom::WANT_GRADIENT));
+    ASSERT_NEAR(ov.volume, std::pow(side - d, 3.0), 1e-12 * cube.volume);
+    PolyGeom::Vector12 v = PolyGeom::Vector12::Zero();
+    v.segment<3>(6) = Vec3::Ones().normalized();
+    Matrix12 h, k;
+    ASSERT_TRUE(ph.hessian(cube, pa, cube, pb, law, h));
+    ASSERT_TRUE(ph.stiffness(cube, pa, cube, pb, law, k));
+    const double scale = std::pow(side - d, 4.0) / cube.volume;
+    EXPECT_NEAR(v.dot(h * v), 2.5 * scale, 1e-6 * scale) << "offset " << offset;
+    EXPECT_NEAR(v.dot(k * v), 1.5 * scale, 1e-9 * scale) << "offset " << offset;
+    // the stiffness part has rank one: grad V grad V^T
+    EXPECT_NEAR(k.trace(), k.norm(), 1e-9 * k.norm());
+  }
+}
+
 TEST(PairHessian, MovingBothBodiesAlikeCostsNothing)
 {
   std::mt19937_64 rng(7);

@@ -1,0 +1,217 @@
+// Trust-region step: the Newton step inside the region, the boundary solution -(H + mu I)^-1 g
+// with |p| = radius otherwise, the hard case at a saddle, and global optimality of the model
+// over the ball checked against dense random sampling.
+#include "polyhedron_trust_region.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using PolyGeom::TrustRegionModel;
+using PolyGeom::TrustRegionStep;
+
+namespace {
+
+constexpr double ZERO_MODE_SHIFT = 1.0e-12;
+
+Eigen::SparseMatrix<double> sparse(const Eigen::MatrixXd &dense)
+{
+  return dense.sparseView();
+}
+
+double model_drop(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const Eigen::VectorXd &p)
+{
+  return -(g.dot(p) + 0.5 * p.dot(h * p));
+}
+
+// a symmetric matrix with the given eigenvalues in a random orthonormal basis
+Eigen::MatrixXd with_spectrum(const Eigen::VectorXd &eigenvalues, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  const int n = (int) eigenvalues.size();
+  Eigen::MatrixXd random(n, n);
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) random(i, j) = normal(generator);
+  const Eigen::MatrixXd basis = Eigen::HouseholderQR<Eigen::MatrixXd>(random).householderQ();
+  return basis * eigenvalues.asDiagonal() * basis.transpose();
+}
+
+// the largest model drop among many random points of the ball (the interior and its sphere)
+double best_sampled_drop(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, double radius, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  double best = 0.0;
+  for (int n = 0; n < 20000; n++) {
+    Eigen::VectorXd p(g.size());
+    for (Eigen::Index k = 0; k < p.size(); k++) p[k] = normal(generator);
+    p *= radius * (n % 2 ? 1.0 : std::cbrt(uniform(generator))) / p.norm();
+    best = std::max(best, model_drop(h, g, p));
+  }
+  return best;
+}
+
+}    // namespace
+
+TEST(TrustRegionStep, InsideTheRegionItIsTheNewtonStep)
+{
+  Eigen::VectorXd spectrum(4);
+  spectrum << 1.0, 2.0, 5.0, 40.0;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 1);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(4, -1.0, 1.0) * 1.0e-3;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  const TrustRegionStep step = model.step(1.0);
+  EXPECT_FALSE(step.boundary);
+  const Eigen::VectorXd newton = -h.ldlt().solve(g);
+  EXPECT_LT((step.p - newton).norm(), 1.0e-9 * newton.norm());
+  EXPECT_NEAR(step.predicted, 0.5 * g.dot(h.ldlt().solve(g)), 1.0e-12 * step.predicted);
+  EXPECT_EQ(model.lowest(), 0.0);
+}
+
+TEST(TrustRegionStep, BeyondTheRegionItStopsOnTheBoundaryWithTheBestModelValue)
+{
+  Eigen::VectorXd spectrum(5);
+  spectrum << 1.0e-4, 1.0e-2, 1.0, 3.0, 100.0;    // ill-conditioned, as near jamming
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 2);
+  const Eigen::VectorXd g = Eigen::VectorXd::Ones(5);
+  const double radius = 0.5;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  const TrustRegionStep step = model.step(radius);
+  EXPECT_TRUE(step.boundary);
+  EXPECT_GE(step.p.norm(), radius);
+  EXPECT_LE(step.p.norm(), 1.25 * radius);
+  // it is the shifted Newton step of its own shift
+  const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(5, 5);
+  EXPECT_LT((step.p + shifted.ldlt().solve(g)).norm(), 1.0e-9 * step.p.norm());
+  // no point of the ball does better (the 25% slack of the length allows more drop)
+  EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 3));
+}
+
+TEST(TrustRegionStep, AnIndefiniteModelIsDescendedAlongItsNegativeCurvature)
+{
+  Eigen::VectorXd spectrum(6);
+  spectrum << -0.3, -0.01, 0.0, 0.2, 1.0, 7.0;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 4);
+  Eigen::VectorXd g(6);
+  g << 0.1, -0.2, 0.05, 0.0, 0.3, -0.1;
+  const double radius = 0.8;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  const TrustRegionStep step = model.step(radius);
+  EXPECT_TRUE(step.boundary);
+  EXPECT_NEAR(model.lowest(), -0.3, 1.0e-3);
+  EXPECT_GE(step.shift, 0.3);
+  EXPECT_LE(step.p.norm(), 1.25 * radius);
+  EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 5));
+}
+
+TEST(TrustRegionStep, AtASaddleItLeavesAlongTheLowestModeToTheBoundary)
+{
+  // the hard case: g has no component along the negative-curvature direction, so no shifted
+  // Newton step leaves the saddle; a damped Newton step would stay put
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, 4);
+  h.diagonal() << -2.0, 1.0, 3.0, 5.0;
+  Eigen::VectorXd g(4);
+  g << 0.0, 1.0e-3, -2.0e-3, 0.0;
+  const double radius = 0.25;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  const TrustRegionStep step = model.step(radius);
+  EXPECT_TRUE(step.boundary);
+  EXPECT_NEAR(step.p.norm(), radius, 1.0e-9);
+  EXPECT_GT(std::fabs(step.p[0]), 0.99 * radius);
+  EXPECT_NEAR(model.lowest(), -2.0, 1.0e-6);
+  // the model drops by about |lambda_min| radius^2 / 2
+  EXPECT_NEAR(step.predicted, 0.5 * 2.0 * radius * radius, 1.0e-3 * step.predicted);
+  EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 6));
+}
+
+TEST(TrustRegionStep, ExactZeroModesDoNotTurnRoundingIntoLongSteps)
+{
+  // a rigid translation: H has a zero eigenvalue and g a rounding-level component along it
+  Eigen::MatrixXd h(2, 2);
+  h << 1.0, -1.0, -1.0, 1.0;
+  Eigen::VectorXd g(2);
+  g << 1.0e-3 + 1.0e-17, -1.0e-3;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, 1.0e-10);
+  ASSERT_TRUE(model.solvable());
+  const TrustRegionStep step = model.step(10.0);
+  EXPECT_NEAR(step.p[0] - step.p[1], -1.0e-3, 1.0e-9);
+  EXPECT_LT(std::fabs(step.p[0] + step.p[1]), 1.0e-6);
+}
+
+TEST(TrustRegionStep, OneFactoredModelServesEveryRadius)
+{
+  // shrinking radii start from the last boundary solution, growing ones from the smallest shift:
+  // each step must be as good as a fresh model's
+  Eigen::VectorXd spectrum(6);
+  spectrum << -0.05, 1.0e-3, 0.1, 1.0, 4.0, 30.0;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 7);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(6, 0.3, -0.2);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel reused(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(reused.solvable());
+  for (double radius : {1.0, 0.3, 0.05, 0.01, 0.4, 3.0, 0.02}) {
+    const TrustRegionStep step = reused.step(radius);
+    TrustRegionModel fresh(hs, g, ZERO_MODE_SHIFT);
+    const TrustRegionStep reference = fresh.step(radius);
+    EXPECT_LE(step.p.norm(), 1.25 * radius) << radius;
+    EXPECT_NEAR(step.predicted, reference.predicted, 0.1 * reference.predicted) << radius;
+    EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 8)) << radius;
+  }
+}
+
+TEST(TrustRegionStep, LargeHessiansTakeTheSupernodalPathToTheSameStep)
+{
+  // a ring of 360 springs shifted down by 0.1 (lowest eigenvalue -0.1), beyond the row count from
+  // which CHOLMOD's supernodal factorization replaces the simplicial one
+  const int n = 360;
+  ASSERT_GE(n, PolyGeom::ShiftedFactor::SUPERNODAL_ROWS);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; i++) {
+    const int j = (i + 1) % n;
+    h(i, i) += 1.0;
+    h(j, j) += 1.0;
+    h(i, j) -= 1.0;
+    h(j, i) -= 1.0;
+  }
+  h.diagonal().array() -= 0.1;
+  Eigen::VectorXd g(n);
+  for (int i = 0; i < n; i++) g[i] = std::sin(0.05 * i) + 0.01 * std::cos(1.7 * i);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  // a Rayleigh quotient, never below lambda_min; the ring's lowest modes are nearly degenerate
+  EXPECT_GE(model.lowest(), -0.1 - 1e-12);
+  EXPECT_LT(model.lowest(), -0.09);
+  for (double radius : {0.5, 5.0}) {
+    const TrustRegionStep step = model.step(radius);
+    EXPECT_GE(step.p.norm(), radius * (1.0 - 1e-9));
+    EXPECT_LE(step.p.norm(), 1.25 * radius);
+    const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(n, n);
+    EXPECT_LT((shifted * step.p + g).norm(), 1e-8 * g.norm()) << radius;
+    EXPECT_NEAR(step.predicted, model_drop(h, g, step.p), 1e-12 * step.predicted);
+  }
+}
+
+TEST(TrustRegionStep, NonFiniteHessiansAreNotSolved)
+{
+  Eigen::MatrixXd h = Eigen::MatrixXd::Identity(3, 3);
+  h(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  const Eigen::VectorXd g = Eigen::VectorXd::Ones(3);
+  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  EXPECT_FALSE(model.solvable());
+}
