@@ -34,6 +34,7 @@ std::vector<bool> find_rattlers(int n, const std::vector<std::pair<int, int>> &c
 Spectrum spectrum_of(const Eigen::MatrixXd &hessian, int per_particle, double zero_tolerance)
 {
   Spectrum s;
+  if (hessian.rows() == 0) return s;    // nothing left after the rattlers
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(hessian);
   s.eigenvalues = solver.eigenvalues();
   s.modes = solver.eigenvectors();

@@ -53,6 +53,14 @@ TEST(Modes, SpectrumCountsZeroModesAndMeasuresParticipation)
   EXPECT_NEAR(s.threshold, 1e-8, 1e-20);
 }
 
+TEST(Modes, AnEmptyBackboneHasAnEmptySpectrum)
+{
+  const PolyGeom::Spectrum s = spectrum_of(Eigen::MatrixXd(0, 0), 6, 1e-8);
+  EXPECT_EQ(s.eigenvalues.size(), 0);
+  EXPECT_EQ(s.zero, 0);
+  EXPECT_EQ(s.negative, 0);
+}
+
 TEST(Modes, NegativeCurvatureIsCountedAsUnstable)
 {
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3, 3);

@@ -31,7 +31,8 @@ std::string fuzz_line(std::mt19937_64 &rng)
     case 8: return "jam " + pick(rng, {"f steps 1", "f steps 0", "f steps -3", "f", "nosuch steps 1", "f bogus 1"});
     case 9: return "orient_polyhedra all " + pick(rng, {"random " + n, "perturb " + n + " " + n2, "quat 1 0 0 0", "quat " + n + " 0 0 0", "bogus"});
     case 10: return "set atom " + pick(rng, {"1", "2", "*"}) + " quat " + n + " 0 0 " + n2;
-    default: return pick(rng, {"write_shapes sh", "run 0 post no", "neighbor " + n + " bin", "pair_modify mix " + pick(rng, {"arithmetic", "geometric", "sixthpower"})});
+    default: return pick(rng, {"write_shapes sh", "run 0 post no", "normal_modes m", "normal_modes m zero " + n,
+                               "normal_modes m dump " + n2, "normal_modes m bogus 1", "neighbor " + n + " bin", "pair_modify mix " + pick(rng, {"arithmetic", "geometric", "sixthpower"})});
   }
 }
 
