@@ -13,7 +13,6 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
-#include "gather_on_rank0.h"
 #include "pair_polyhedron_overlap.h"
 #include "polyhedron_modes.h"
 #include "update.h"
@@ -96,12 +95,7 @@ void ComputePolyhedronContacts::compute_vector()
 void ComputePolyhedronContacts::backbone_contacts(const std::vector<PolyhedronContact> &contacts, double &z,
                                                   double &rattlers)
 {
-  std::vector<tagint> mine;
-  for (const auto &c : contacts) {
-    mine.push_back(c.tag_i);
-    mine.push_back(c.tag_j);
-  }
-  const std::vector<tagint> all = gather_on_rank0(mine, MPI_LMP_TAGINT, world);
+  const std::vector<tagint> all = PairPolyhedronOverlap::contact_tags_on_rank0(contacts, world);
   double result[2] = {0.0, 0.0};
   if (comm->me == 0) {
     // particles by index in order of first contact (the graph's own numbering)

@@ -267,8 +267,8 @@ void MinPolyhedronNewton::update_radius(double rho, double length)
 
 void MinPolyhedronNewton::extend_step(double reach, double &residual)
 {
-  const std::vector<double> accepted_step = step;
   std::vector<double> best_step = step;
+  bool stretched = false;
   double best = ecurrent;
   const double updated = radius;    // the radius rule's verdict on the accepted step
   while (neval < update->max_eval) {
@@ -287,6 +287,7 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
     if (ecurrent < best) {
       best = ecurrent;
       best_step = step;
+      stretched = true;
       reach = length;
       residual = relative_residual();
       if (length < 0.9 * radius) break;    // the Newton step itself
@@ -299,7 +300,7 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
     neval++;
     break;
   }
-  if (best_step != accepted_step) extensions++;
+  if (stretched) extensions++;
   // a longer step that failed says where the energy turns up, not that the model is poor
   radius = MAX(updated, reach);
 }

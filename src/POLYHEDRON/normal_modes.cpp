@@ -77,12 +77,7 @@ void NormalModes::command(int narg, char **arg)
   pair->hessian_triplets(stiffness, true);
   std::vector<PolyhedronContact> contacts;
   pair->collect_contacts(contacts);
-  std::vector<tagint> mine;
-  for (const auto &c : contacts) {
-    mine.push_back(c.tag_i);
-    mine.push_back(c.tag_j);
-  }
-  const std::vector<tagint> touching = gather_on_rank0(mine, MPI_LMP_TAGINT, world);
+  const std::vector<tagint> touching = PairPolyhedronOverlap::contact_tags_on_rank0(contacts, world);
   const std::vector<double> all_full = gather_on_rank0(full, MPI_DOUBLE, world);
   const std::vector<double> all_stiffness = gather_on_rank0(stiffness, MPI_DOUBLE, world);
   if (comm->me != 0) return;

@@ -23,6 +23,7 @@
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "gather_on_rank0.h"
 #include "memory.h"
 #include "min_polyhedron.h"
 #include "modify.h"
@@ -538,6 +539,19 @@ void PairPolyhedronOverlap::collect_contacts(std::vector<PolyhedronContact> &con
                           ov.volume / MIN(shape_i.volume, shape_j.volume)});
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::vector<tagint> PairPolyhedronOverlap::contact_tags_on_rank0(const std::vector<PolyhedronContact> &contacts,
+                                                                 MPI_Comm world)
+{
+  std::vector<tagint> mine;
+  for (const auto &c : contacts) {
+    mine.push_back(c.tag_i);
+    mine.push_back(c.tag_j);
+  }
+  return gather_on_rank0(mine, MPI_LMP_TAGINT, world);
 }
 
 /* ----------------------------------------------------------------------

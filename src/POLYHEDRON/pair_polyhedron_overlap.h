@@ -62,6 +62,8 @@ class PairPolyhedronOverlap : public Pair {
 
   // every touching pair once across all ranks (each rank lists its share)
   void collect_contacts(std::vector<PolyhedronContact> &);
+  // the tag pairs (i, j, i, j, ...) of every rank's contacts, gathered on rank 0 (empty elsewhere); collective
+  static std::vector<tagint> contact_tags_on_rank0(const std::vector<PolyhedronContact> &, MPI_Comm world);
   double energy_exponent() const { return exponent; }
   bool rotates() const { return rotate != 0; }
   double diameter(int i) const;
