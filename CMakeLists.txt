@@ -23,6 +23,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # CHOLMOD (SuiteSparse) factors the Newton minimizer's sparse Hessians (Debian: libsuitesparse-dev)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# the kernel keeps CHOLMOD's OpenMP loops serial (polyhedron_trust_region.cpp); LAMMPS's own
+# BUILD_OMP gives the same flags to the copy of the kernel compiled into LAMMPS
+find_package(OpenMP COMPONENTS CXX)
 set(POLYHEDRON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/POLYHEDRON)
 
 # The geometry kernel: plain C++17 + Eigen, no LAMMPS types (files named polyhedron_*), for the
@@ -32,6 +35,9 @@ add_library(polyhedron_kernel STATIC ${KERNEL_SOURCES})
 target_include_directories(polyhedron_kernel PUBLIC ${POLYHEDRON_DIR})
 target_include_directories(polyhedron_kernel PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(polyhedron_kernel PUBLIC Eigen3::Eigen ${CHOLMOD_LIBRARY})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(polyhedron_kernel PUBLIC OpenMP::OpenMP_CXX)
+endif()
 target_compile_features(polyhedron_kernel PUBLIC cxx_std_17)
 set_target_properties(polyhedron_kernel PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
 

@@ -52,7 +52,7 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0)
 {
 }
 
@@ -65,6 +65,7 @@ void MinPolyhedronNewton::init()
     error->all(FLERR, "min_style polyhedron/newton: {} particles are too many for one Hessian", atom->natoms);
   radius = dmax;
   hessians = 0;
+  factorizations = 0;
   saddles = 0;
   extensions = 0;
   saddles_left = 0;
@@ -129,7 +130,7 @@ void MinPolyhedronNewton::gather_hessian()
 {
   pair->hessian_triplets(triplets);
   hessians++;
-  model.reset();
+  drop_model();
   const std::vector<double> all = gather_on_rank0(triplets, MPI_DOUBLE, world);
   if (comm->me == 0) {
     std::vector<Eigen::Triplet<double>> entries;
@@ -173,7 +174,7 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
     if (!model) {
       model = std::make_unique<PolyGeom::TrustRegionModel>(hessian, gradient, ZERO_MODE_SHIFT * mean_diagonal(),
                                                            saddle_shift);
-      if (model->indefinite()) saddle_shift = model->smallest_shift();
+      if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
     }
     if (model->solvable()) {
       PolyGeom::TrustRegionStep trust = model->step(radius);
@@ -235,13 +236,25 @@ void MinPolyhedronNewton::move_by(double sign)
 int MinPolyhedronNewton::iterate(int maxiter)
 {
   const int stop = newton_iterations(maxiter);
+  drop_model();
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "  polyhedron/newton: {} Hessians (each 24 pair-gradient calls per touching pair), {} "
-                   "of them indefinite, {} steps stretched past the trust radius, {} saddles left, final radius "
+                   "factorizations, {} of them indefinite, {} steps stretched past the trust radius, {} saddles left, final radius "
                    "{:.3g}, residual floor of double-precision coordinates {:.3g}\n",
-                   hessians, saddles, extensions, saddles_left, radius, floor_estimate);
+                   hessians, factorizations, saddles, extensions, saddles_left, radius, floor_estimate);
   return stop;
+}
+
+/* ----------------------------------------------------------------------
+   the factored model of the last Hessian is dropped; its factorizations
+   are counted for the log
+------------------------------------------------------------------------- */
+
+void MinPolyhedronNewton::drop_model()
+{
+  if (model) factorizations += model->factorizations();
+  model.reset();
 }
 
 /* ----------------------------------------------------------------------
@@ -318,6 +331,7 @@ bool MinPolyhedronNewton::at_saddle()
   hessian_current = true;
   int saddle = 0;
   if (comm->me == 0) saddle = PolyGeom::has_negative_curvature(hessian, CURVATURE_RESOLUTION * mean_diagonal());
+  factorizations++;
   MPI_Bcast(&saddle, 1, MPI_INT, 0, world);
   if (saddle) saddles_left++;
   return saddle != 0;

@@ -42,6 +42,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   int ndof;                    // 6 per particle, by atom ID
   double radius;               // trust radius (2-norm over all dofs)
   bigint hessians;             // Hessians built in this minimization
+  bigint factorizations;       // of shifted Hessians, on rank 0
   bigint saddles;              // of them, indefinite ones
   bigint extensions;           // accepted steps stretched past the radius
   bigint saddles_left;         // states that met the criteria but were saddles
@@ -60,6 +61,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   bool solve_step(double &predicted, double &length);
   double mean_diagonal() const;
   void update_radius(double rho, double length);
+  void drop_model();
   void extend_step(double reach, double &residual);
   double smallest_radius() const;
   bool at_saddle();

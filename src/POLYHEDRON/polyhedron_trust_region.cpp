@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <random>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace PolyGeom {
 
@@ -24,6 +27,21 @@ constexpr int SECULAR_ITERATIONS = 30;
 constexpr double CLOSEST_SHIFT_MARGIN = 1.0e-6;
 // a boundary step may be this much longer than the radius
 constexpr double BOUNDARY_SLACK = 1.25;
+
+// CHOLMOD (SuiteSparse 5) runs the scatter loops of its supernodal factorization on a hard-coded 4
+// OpenMP threads whatever OMP_NUM_THREADS says; beside other MPI ranks on the same cores that is
+// contention, not speed (measured: a 600-dof relaxation 2x slower). While one lives, parallel
+// regions run on the calling thread alone.
+class SerialOpenMP {
+ public:
+#ifdef _OPENMP
+  SerialOpenMP() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMP() { omp_set_max_active_levels(levels_); }
+
+ private:
+  int levels_;
+#endif
+};
 
 // the smallest shift (within BRACKET_RATIO) that makes H + mu I positive definite, factored, and a
 // lower bound on it; the search starts in decades from hint (the last step's shift, which near a
@@ -83,6 +101,7 @@ ShiftedFactor::ShiftedFactor(const Sparse &h) : identity_(h.rows(), h.cols())
   if (supernodal_) {
     // a failed factorization is an answer here (not positive definite), not a warning to print
     llt_.cholmod().print = 0;
+    SerialOpenMP serial;
     llt_.analyzePattern(h_);
   } else {
     ldlt_.analyzePattern(h_);
@@ -93,7 +112,9 @@ bool ShiftedFactor::factor(double mu)
 {
   mu_ = mu;
   if (!finite_) return false;
+  factorizations_++;
   if (supernodal_) {
+    SerialOpenMP serial;
     llt_.setShift(mu);
     llt_.factorize(h_);
     return llt_.info() == Eigen::Success;
@@ -104,7 +125,10 @@ bool ShiftedFactor::factor(double mu)
 
 Eigen::VectorXd ShiftedFactor::solve(const Eigen::VectorXd &b) const
 {
-  if (supernodal_) return llt_.solve(b);
+  if (supernodal_) {
+    SerialOpenMP serial;
+    return llt_.solve(b);
+  }
   return ldlt_.solve(b);
 }
 
@@ -116,26 +140,54 @@ bool has_negative_curvature(const Sparse &hessian, double below)
 
 TrustRegionModel::TrustRegionModel(const Sparse &hessian, const Eigen::VectorXd &gradient, double zero_mode_shift,
                                    double shift_hint) :
-    h_(hessian), g_(gradient), factor_(hessian)
+    h_(hessian), g_(gradient), factor_(hessian), zero_mode_shift_(zero_mode_shift), shift_hint_(shift_hint)
 {
   if (factor_.factor(zero_mode_shift)) {
     smallest_shift_ = zero_mode_shift;
+    smallest_step_ = factor_.solve(-g_);
+    bracketed_ = true;
+    solvable_ = true;
   } else {
-    double lower = 0.0, upper = 0.0;
-    if (!bracket_lowest_shift(factor_, zero_mode_shift, shift_hint, lower, upper)) return;
-    lowest_mode_ = lowest_mode(h_, factor_, lowest_);
-    // the Rayleigh quotient puts -lambda_min just below -lowest: a shift barely above it is the
-    // smallest admissible one (the bracket alone may be 2x off, and then a step inside the
-    // region would be taken for the hard case)
-    const double closest = std::max(lower, -lowest_) * (1.0 + CLOSEST_SHIFT_MARGIN);
-    if (closest < upper && factor_.factor(closest))
-      upper = closest;
-    else if (!factor_.factor(upper))
-      return;
-    smallest_shift_ = upper;
+    indefinite_ = true;
+    not_definite_ = zero_mode_shift;
+    // the smallest admissible shift waits until a step needs it (bracket_smallest_shift)
+    solvable_ = factor_.finite();
   }
-  solvable_ = true;
+}
+
+// the smallest shift that makes H + mu I positive definite, the lowest mode and the step of that
+// shift: several factorizations, which only the hard case (and radii so large that the boundary
+// shift comes close to -lambda_min) need
+bool TrustRegionModel::bracket_smallest_shift()
+{
+  if (bracketed_) return smallest_step_.size() > 0;
+  bracketed_ = true;
+  double lower = 0.0, upper = 0.0;
+  if (!bracket_lowest_shift(factor_, zero_mode_shift_, shift_hint_, lower, upper)) return false;
+  lowest_mode_ = lowest_mode(h_, factor_, lowest_);
+  // the Rayleigh quotient puts -lambda_min just below -lowest: a shift barely above it is the
+  // smallest admissible one (the bracket alone may be 2x off, and then a step inside the
+  // region would be taken for the hard case)
+  const double closest = std::max(lower, -lowest_) * (1.0 + CLOSEST_SHIFT_MARGIN);
+  if (closest < upper && factor_.factor(closest))
+    upper = closest;
+  else if (!factor_.factor(upper))
+    return false;
+  smallest_shift_ = upper;
   smallest_step_ = factor_.solve(-g_);
+  return true;
+}
+
+double TrustRegionModel::lowest()
+{
+  if (indefinite_) bracket_smallest_shift();
+  return lowest_;
+}
+
+double TrustRegionModel::smallest_shift()
+{
+  bracket_smallest_shift();
+  return smallest_shift_;
 }
 
 double TrustRegionModel::model_drop(const Eigen::VectorXd &p) const
@@ -159,18 +211,65 @@ void TrustRegionModel::shift_onto_boundary(double radius, TrustRegionStep &step)
   step.boundary = true;
 }
 
+// p on the boundary of an indefinite model, from a shift above the root: |g| / radius would be the
+// root for H = 0; a shift right of the root has |p| < radius, and Newton's iteration from there
+// overshoots to the left, into the region the monotone iteration finishes from, unless it passes
+// -lambda_min (the factorization fails), where the bracket is halved. False where the bracket
+// closes without a root (the hard case, or rounding): the caller then takes the bracketed path.
+bool TrustRegionModel::boundary_from_above(double radius, TrustRegionStep &step)
+{
+  double lower = not_definite_, upper = HUGE_VAL;
+  double mu = std::max(g_.norm() / radius, 2.0 * lower);
+  for (int n = 0; n < SECULAR_ITERATIONS && upper > (1.0 + CLOSEST_SHIFT_MARGIN) * lower; n++) {
+    if (!factor_.factor(mu)) {
+      lower = not_definite_ = std::max(not_definite_, mu);
+      mu = std::isfinite(upper) ? 0.5 * (lower + upper) : 10.0 * mu;
+      continue;
+    }
+    step.shift = mu;
+    step.p = factor_.solve(-g_);
+    const double length = step.p.norm();
+    if (length >= radius) {
+      shift_onto_boundary(radius, step);
+      return step.p.norm() <= BOUNDARY_SLACK * radius;
+    }
+    upper = mu;
+    const Eigen::VectorXd q = factor_.solve(step.p);
+    const double next = mu + (length * length / step.p.dot(q)) * (length - radius) / radius;
+    mu = next > lower ? next : 0.5 * (lower + upper);
+  }
+  return false;
+}
+
 TrustRegionStep TrustRegionModel::step(double radius)
 {
   TrustRegionStep step;
+  if (last_boundary_.p.size() && last_radius_ >= radius) {
+    // a boundary step of a larger radius has a smaller shift: still left of this radius' root
+    step = last_boundary_;
+    shift_onto_boundary(radius, step);
+    remember_boundary(radius, step);
+    return step;
+  }
+  if (!bracketed_) {
+    if (boundary_from_above(radius, step)) {
+      remember_boundary(radius, step);
+      return step;
+    }
+    step = TrustRegionStep();
+  }
+  if (!bracket_smallest_shift()) {
+    step.p = Eigen::VectorXd::Zero(g_.size());
+    return step;
+  }
   step.shift = smallest_shift_;
   step.p = smallest_step_;
   if (step.p.norm() > radius) {
-    // a boundary step of a larger radius has a smaller shift: still left of this radius' root
-    if (last_radius_ >= radius) step = last_boundary_;
     shift_onto_boundary(radius, step);
-    last_boundary_ = step;
-    last_radius_ = radius;
-  } else if (lowest_mode_.size()) {
+    remember_boundary(radius, step);
+    return step;
+  }
+  if (lowest_mode_.size()) {
     // the hard case: even with the smallest admissible shift the step stays inside, so go to the
     // boundary along the lowest mode, in whichever direction the model prefers
     const double along = step.p.dot(lowest_mode_);
@@ -182,6 +281,13 @@ TrustRegionStep TrustRegionModel::step(double radius)
   }
   step.predicted = model_drop(step.p);
   return step;
+}
+
+void TrustRegionModel::remember_boundary(double radius, TrustRegionStep &step)
+{
+  step.predicted = model_drop(step.p);
+  last_boundary_ = step;
+  last_radius_ = radius;
 }
 
 }    // namespace PolyGeom

@@ -39,6 +39,8 @@ class ShiftedFactor {
   explicit ShiftedFactor(const Eigen::SparseMatrix<double> &h);
   bool factor(double mu);    // true when H + mu I is positive definite
   double shift() const { return mu_; }
+  long factorizations() const { return factorizations_; }
+  bool finite() const { return finite_; }
   Eigen::VectorXd solve(const Eigen::VectorXd &b) const;
 
  private:
@@ -47,6 +49,7 @@ class ShiftedFactor {
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   double mu_ = 0.0;
+  long factorizations_ = 0;
 };
 
 // One Hessian and gradient, factored once; steps for any number of radii.
@@ -58,29 +61,36 @@ class TrustRegionModel {
  public:
   TrustRegionModel(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
                    double zero_mode_shift, double shift_hint = 0.0);
-  bool solvable() const { return solvable_; }    // false: no positive-definite shift (H not finite)
-  bool indefinite() const { return lowest_ < 0.0; }
-  double lowest() const { return lowest_; }      // estimate of H's lowest eigenvalue if indefinite, else 0
-  double smallest_shift() const { return smallest_shift_; }
+  bool solvable() const { return solvable_; }        // false: no positive-definite shift (H not finite)
+  bool indefinite() const { return indefinite_; }    // H + zero_mode_shift I is not positive definite
+  // estimate of H's lowest eigenvalue if indefinite, else 0, and the smallest shift making H + mu I
+  // positive definite (within 2x): both found on first use (several factorizations)
+  double lowest();
+  double smallest_shift();
+  bool smallest_shift_known() const { return bracketed_ && smallest_step_.size(); }
+  long factorizations() const { return factor_.factorizations(); }
   TrustRegionStep step(double radius);           // needs solvable()
 
  private:
   const Eigen::SparseMatrix<double> &h_;
   const Eigen::VectorXd &g_;
   ShiftedFactor factor_;
-  bool solvable_ = false;
+  double zero_mode_shift_, shift_hint_;
+  bool solvable_ = false, indefinite_ = false, bracketed_ = false;
   double lowest_ = 0.0, smallest_shift_ = 0.0;
+  double not_definite_ = 0.0;        // the largest shift known to leave H + mu I indefinite
   Eigen::VectorXd lowest_mode_;      // indefinite H only
   Eigen::VectorXd smallest_step_;    // -(H + smallest shift I)^-1 g
   TrustRegionStep last_boundary_;    // the last boundary step and its radius: a start for smaller ones
   double last_radius_ = 0.0;
 
+  bool bracket_smallest_shift();
+  bool boundary_from_above(double radius, TrustRegionStep &step);
   void shift_onto_boundary(double radius, TrustRegionStep &step);
+  void remember_boundary(double radius, TrustRegionStep &step);
   double model_drop(const Eigen::VectorXd &p) const;
 };
 
-// true when H has an eigenvalue below -below (H + below I is not positive definite): a stationary
-// point there is a saddle, not a minimum
 bool has_negative_curvature(const Eigen::SparseMatrix<double> &hessian, double below);
 
 }    // namespace PolyGeom

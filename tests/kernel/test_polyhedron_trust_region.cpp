@@ -215,3 +215,34 @@ TEST(TrustRegionStep, NonFiniteHessiansAreNotSolved)
   TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
   EXPECT_FALSE(model.solvable());
 }
+
+TEST(TrustRegionStep, AnIndefiniteBoundaryStepNeedsNoBracketOfTheSmallestShift)
+{
+  // the common case in rearrangements: a radius small against the negative curvature. The shift
+  // found from above (no smallest admissible shift, no lowest mode) gives the step the bracketed
+  // path gives, in fewer factorizations
+  Eigen::VectorXd spectrum(8);
+  spectrum << -0.2, -1.0e-3, 1.0e-6, 0.05, 0.5, 2.0, 9.0, 60.0;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 9);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(8, -0.4, 0.5);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  for (double radius : {1.0e-3, 0.05, 2.0}) {
+    TrustRegionModel lazy(hs, g, ZERO_MODE_SHIFT);
+    ASSERT_TRUE(lazy.indefinite());
+    const TrustRegionStep step = lazy.step(radius);
+    const long used = lazy.factorizations();
+    EXPECT_FALSE(lazy.smallest_shift_known()) << radius;
+    TrustRegionModel bracketed(hs, g, ZERO_MODE_SHIFT);
+    EXPECT_NEAR(bracketed.lowest(), -0.2, 1.0e-3);
+    const TrustRegionStep reference = bracketed.step(radius);
+    EXPECT_LT(used, bracketed.factorizations()) << radius;
+    EXPECT_TRUE(step.boundary);
+    EXPECT_GE(step.p.norm(), radius * (1.0 - 1e-9));
+    EXPECT_LE(step.p.norm(), 1.25 * radius);
+    const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(8, 8);
+    EXPECT_LT((shifted * step.p + g).norm(), 1e-9 * g.norm()) << radius;
+    EXPECT_GE(step.shift, 0.2) << radius;
+    EXPECT_NEAR(step.predicted, reference.predicted, 0.1 * reference.predicted) << radius;
+    EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 10)) << radius;
+  }
+}
