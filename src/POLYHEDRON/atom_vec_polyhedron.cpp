@@ -10,6 +10,7 @@
 #include "atom_vec_polyhedron.h"
 
 #include "atom.h"
+#include "collective_error.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -163,6 +164,7 @@ std::string AtomVecPolyhedron::read_on_rank0(const std::string &name, const char
 void AtomVecPolyhedron::init()
 {
   AtomVec::init();
+  report_invalid_quaternions();
   if (domain->dimension != 3) error->all(FLERR, "atom_style polyhedron requires a 3d simulation (dimension 3)");
   check_shape_count();
 }
@@ -214,23 +216,54 @@ void AtomVecPolyhedron::unpack_restart_init(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
-   normalize, rejecting zero or non-finite quaternions
+   |q| without overflow; 0 for a zero or non-finite quaternion
+------------------------------------------------------------------------- */
+
+static double quaternion_norm(const double *q)
+{
+  double largest = 0.0;
+  for (int k = 0; k < 4; k++) largest = std::max(largest, std::abs(q[k]));
+  if (!(largest > 0.0 && std::isfinite(largest))) return 0.0;
+  double norm = 0.0;
+  for (int k = 0; k < 4; k++) norm += (q[k] / largest) * (q[k] / largest);
+  norm = largest * std::sqrt(norm);
+  return std::isfinite(norm) ? norm : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   normalize; a zero or non-finite quaternion is left for the next init()
+   to raise: data and restart files reach this on the rank that owns the
+   atom alone, and a per-rank error would never reach log.lammps
 ------------------------------------------------------------------------- */
 
 void AtomVecPolyhedron::check_quaternion(int i, const char *where)
 {
   double *q = atom->quat[i];
-  double largest = 0.0;
-  for (int k = 0; k < 4; k++) largest = std::max(largest, std::abs(q[k]));
-  double norm = 0.0;
-  if (largest > 0.0 && std::isfinite(largest)) {
-    for (int k = 0; k < 4; k++) norm += (q[k] / largest) * (q[k] / largest);
-    norm = largest * std::sqrt(norm);
+  const double norm = quaternion_norm(q);
+  if (norm == 0.0) {
+    if (invalid_source.empty()) invalid_source = where;
+    return;
   }
-  if (!std::isfinite(norm) || norm == 0.0)
-    error->one(FLERR, "Invalid quaternion ({} {} {} {}) for atom {} in {}: it must be finite and non-zero", q[0], q[1],
-               q[2], q[3], atom->tag[i], where);
   // already unit quaternions stay bit for bit, so write_data/read_data round trips are exact
   if (std::abs(norm - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
     for (int k = 0; k < 4; k++) q[k] /= norm;
+}
+
+/* ----------------------------------------------------------------------
+   collective: an atom whose quaternion is still zero or non-finite (that
+   of the lowest rank holding one) is an error every rank raises, so that
+   log.lammps has it
+------------------------------------------------------------------------- */
+
+void AtomVecPolyhedron::report_invalid_quaternions()
+{
+  std::string mine;
+  for (int i = 0; i < atom->nlocal && mine.empty(); i++)
+    if (quaternion_norm(atom->quat[i]) == 0.0) {
+      const double *q = atom->quat[i];
+      mine = fmt::format("Invalid quaternion ({} {} {} {}) for atom {}{}: it must be finite and non-zero", q[0], q[1],
+                         q[2], q[3], atom->tag[i], invalid_source.empty() ? "" : " in " + invalid_source);
+    }
+  invalid_source.clear();
+  raise_first_error(error, world, mine, FLERR);
 }

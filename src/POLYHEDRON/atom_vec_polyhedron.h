@@ -45,10 +45,12 @@ class AtomVecPolyhedron : public AtomVec {
 
  private:
   std::vector<PolyGeom::ConvexShape> shapes;
+  std::string invalid_source;    // where this rank read its first invalid quaternion, for init()'s error
 
   void load_shapes(const std::string &library, const std::vector<std::string> &names);
   std::string read_on_rank0(const std::string &name, const char *what, std::string *units = nullptr);
   void check_quaternion(int, const char *);
+  void report_invalid_quaternions();
   void check_shape_count();
 };
 

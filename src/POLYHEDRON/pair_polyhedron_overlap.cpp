@@ -18,6 +18,7 @@
 
 #include "atom.h"
 #include "atom_vec_polyhedron.h"
+#include "collective_error.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -87,7 +88,9 @@ PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 
 /* ----------------------------------------------------------------------
    overlap of atoms i and j from the kernel; its internal consistency
-   checks become an error naming the pair instead of a crash
+   checks become an error naming the pair instead of a crash (per rank: a
+   collective check would cost a reduction per force evaluation, and no
+   input of the hull fuzz reaches it)
 ------------------------------------------------------------------------- */
 
 bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov,
@@ -473,6 +476,7 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
   const int nlocal = atom->nlocal;
   PolyGeom::Matrix12 block;
   int pairs = 0;
+  std::string failure;    // the first pair the kernel could not handle, raised by every rank
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const PolyGeom::Pose pose_i = pose(i);
@@ -489,7 +493,8 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
                                   : pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]),
                                                          pose(j), law, block, rotate != 0);
       } catch (std::exception &e) {
-        error->one(FLERR, "Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
+        if (failure.empty())
+          failure = fmt::format("Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
       }
       if (!touching) continue;
       pairs++;
@@ -509,6 +514,7 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
       }
     }
   }
+  raise_first_error(error, world, failure, FLERR);
   return pairs;
 }
 

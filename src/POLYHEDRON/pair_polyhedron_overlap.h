@@ -79,7 +79,8 @@ class PairPolyhedronOverlap : public Pair {
   static double relative_residual(double gradient_sqr_sum, double natoms, double force_sum, double touching);
   // this rank's share of the Hessian of the energy in 6 coordinates per particle, (x, u = D theta),
   // particle with ID t at 6 (t - 1): (row, column, value) triplets, flat; returns the pairs done.
-  // stiffness_only: the stiffness part d2E/dV2 grad V grad V^T alone (no pre-stress term)
+  // stiffness_only: the stiffness part d2E/dV2 grad V grad V^T alone (no pre-stress term).
+  // Collective: a pair the kernel cannot handle is an error on every rank
   int hessian_triplets(std::vector<double> &triplets, bool stiffness_only = false);
 
  protected:

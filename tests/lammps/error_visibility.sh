@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Errors.VisibleWithRedirectedOutput: errors of the package reach a batch user whose output is
-# redirected to a file, on 1 and 2 ranks. A collective error (error->all) must be in stdout and in
-# log.lammps; a per-rank error (error->one: here a zero quaternion read by rank 1) must be in
-# stdout, which every rank writes and flushes before the abort (log.lammps is rank 0's alone).
+# redirected to a file, on 1 and 2 ranks: in stdout and in log.lammps. A zero quaternion in a data
+# file is read by the rank that owns the atom (here rank 1 of 2); it is raised collectively by the
+# next command that initializes the system, so rank 0 writes it to log.lammps too.
 #   error_visibility.sh LMP POTENTIALS WORK_DIR
 set -uo pipefail
 lmp=$1 shapes=$2 work=$3
@@ -23,7 +23,7 @@ Atoms # polyhedron
 1 1 1 1 1 1 0 0 0
 2 1 9 9 9 0 0 0 0
 DATA
-printf 'units lj\natom_style polyhedron %s/platonic.poly cube\nread_data bad.data\n' "$shapes" > in.per_rank
+printf 'units lj\natom_style polyhedron %s/platonic.poly cube\nread_data bad.data\nrun 0\n' "$shapes" > in.per_rank
 printf 'units lj\natom_style polyhedron %s/platonic.poly rhombicuboctahedron\n' "$shapes" > in.collective
 failed=0
 check() {    # check NAME FILE PATTERN
@@ -34,8 +34,7 @@ for np in 1 2; do
   check "collective error, $np rank(s), stdout" out.collective.$np "ERROR: atom_style polyhedron: shape rhombicuboctahedron is not in file"
   check "collective error, $np rank(s), log" log.collective.$np "ERROR: atom_style polyhedron: shape rhombicuboctahedron is not in file"
   mpirun --oversubscribe -np $np "$lmp" -in in.per_rank -log log.per_rank.$np > out.per_rank.$np 2>&1 </dev/null
-  check "per-rank error, $np rank(s), stdout" out.per_rank.$np "Invalid quaternion (0 0 0 0) for atom 2 in Atoms section"
+  check "rank 1's atom, $np rank(s), stdout" out.per_rank.$np "ERROR: Invalid quaternion (0 0 0 0) for atom 2 in Atoms section"
+  check "rank 1's atom, $np rank(s), log" log.per_rank.$np "ERROR: Invalid quaternion (0 0 0 0) for atom 2 in Atoms section"
 done
-check "per-rank error on rank 0 alone, log" log.per_rank.1 "Invalid quaternion (0 0 0 0) for atom 2"
-check "per-rank error came from rank 1 of 2" out.per_rank.2 "ERROR on proc 1: Invalid quaternion"
 exit $failed

@@ -99,8 +99,14 @@ TEST_F(AtomStylePolyhedron, RestartRoundTripKeepsShapesAndOrientations)
 TEST_F(AtomStylePolyhedron, BadQuaternionsAreErrorsNamingTheAtom)
 {
   setup_two_types();
-  EXPECT_THAT(error_of("read_data " + data_with("1 1 1 1 1 1 0 0 0\n2 2 3 3 3 0 0 0 0\n3 1 5 1 2 1 0 0 0\n")),
-              HasSubstr("Invalid quaternion (0 0 0 0) for atom 2"));
+  // raised collectively by the next command that initializes the system (here write_data), on
+  // every rank, so that log.lammps has it whichever rank read the atom
+  command("read_data " + data_with("1 1 1 1 1 1 0 0 0\n2 2 3 3 3 0 0 0 0\n3 1 5 1 2 1 0 0 0\n"));
+  EXPECT_THAT(error_of("write_data checked.data"),
+              HasSubstr("Invalid quaternion (0 0 0 0) for atom 2 in Atoms section of data file"));
+  // set right before that, it is no error
+  command("set atom 2 quat 0 0 1 0");
+  EXPECT_EQ(error_of("write_data checked.data"), "");
   start();
   setup_two_types();
   EXPECT_THAT(error_of("read_data " + data_with("1 1 1 1 1 1 0 0 0\n2 2 3 3 3 1 0 0 0\n3 1 5 1 2 nan 0 0 0\n")),

@@ -150,9 +150,12 @@ TEST_F(CoreOrientation, ReadRestartRefusesAZeroQuaternion)
 {
   overlapping_cluster();
   lmp->atom->quat[0][0] = lmp->atom->quat[0][1] = lmp->atom->quat[0][2] = lmp->atom->quat[0][3] = 0.0;
-  command("write_restart zero.restart");
+  // the check is collective, at the next initialization: write_restart's own stops it
+  EXPECT_THAT(error_of("write_restart zero.restart"), HasSubstr("Invalid quaternion (0 0 0 0)"));
+  command("write_restart zero.restart noinit");
   start();
-  EXPECT_THAT(error_of("read_restart zero.restart"), HasSubstr("Invalid quaternion (0 0 0 0)"));
+  command("read_restart zero.restart");
+  EXPECT_THAT(error_of("run 0"), HasSubstr("Invalid quaternion (0 0 0 0) for atom 1 in restart file"));
 }
 
 TEST_F(CoreOrientation, TwoDimensionalSimulationsAreRefused)
