@@ -9,6 +9,8 @@
 #include "pair.h"
 #include "polyhedron_overlap.h"
 #include "polyhedron_rotation.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <gmock/gmock.h>
@@ -421,4 +423,48 @@ TEST_F(PairPolyhedronOverlap, ARunWithoutAnOrientationIntegratorWarns)
   int warnings = 0;
   for (std::string line; std::getline(in, line);) warnings += line.find("no fix of this run integrates") != std::string::npos;
   EXPECT_EQ(warnings, 1);    // fix nve warns, fix move (which prescribes orientations) does not
+}
+
+TEST_F(PairPolyhedronOverlap, MultiNeighborListsGiveTheSameForcesToAMixtureOfSizeRatio10)
+{
+  // cubes of side 1 and 0.1. The lists hold each type pair out to its own cutoff (the sum of the
+  // circumradii) either way; `neighbor multi` also bins by size, so the small particles' searches
+  // do not cover the big pairs' range. Same pairs, same forces.
+  std::ofstream("tenth_cube.off") << "OFF\n8 6 0\n-0.05 -0.05 -0.05\n0.05 -0.05 -0.05\n0.05 0.05 -0.05\n"
+                                       "-0.05 0.05 -0.05\n-0.05 -0.05 0.05\n0.05 -0.05 0.05\n0.05 0.05 0.05\n"
+                                       "-0.05 0.05 0.05\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  std::map<std::string, Snapshot> result;
+  std::map<std::string, long> neighbours;
+  for (const std::string style : {"bin", "multi"}) {
+    start();
+    command("units lj");
+    command("atom_style polyhedron " + library() + " cube tenth_cube.off");
+    command("atom_modify map array");
+    command("region box block 0 4 0 4 0 4");
+    command("create_box 2 box");
+    command("create_atoms 1 random 12 4411 NULL");
+    command("create_atoms 2 random 3000 4412 NULL");
+    command("orient_polyhedra all random 3152");
+    command("pair_style polyhedron/overlap 2.0");
+    command("pair_coeff * * 1.0");
+    command("thermo_modify norm no");
+    command("neighbor 0.02 " + style);
+    result[style] = snapshot();
+    const LAMMPS_NS::NeighList *list = lmp->neighbor->lists[0];
+    long count = 0;
+    for (int ii = 0; ii < list->inum; ii++) count += list->numneigh[list->ilist[ii]];
+    neighbours[style] = count;
+  }
+  const Snapshot &bin = result["bin"], &multi = result["multi"];
+  ASSERT_GT(bin.energy, 0.0);
+  // the same pairs summed in another order: equal to rounding
+  EXPECT_NEAR(multi.energy, bin.energy, 1e-12 * bin.energy);
+  double largest = 0.0;
+  for (const auto &entry : bin.ft)
+    for (double c : entry.second) largest = std::max(largest, std::abs(c));
+  for (const auto &entry : bin.ft)
+    for (int k = 0; k < 6; k++)
+      EXPECT_NEAR(multi.ft.at(entry.first)[k], entry.second[k], 1e-12 * largest) << "atom " << entry.first;
+  EXPECT_EQ(neighbours["multi"], neighbours["bin"]);
+  EXPECT_GT(neighbours["bin"], 0);
 }
