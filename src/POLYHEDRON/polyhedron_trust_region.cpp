@@ -211,19 +211,25 @@ void TrustRegionModel::shift_onto_boundary(double radius, TrustRegionStep &step)
   step.boundary = true;
 }
 
-// p on the boundary of an indefinite model, from a shift above the root: |g| / radius would be the
-// root for H = 0; a shift right of the root has |p| < radius, and Newton's iteration from there
-// overshoots to the left, into the region the monotone iteration finishes from, unless it passes
-// -lambda_min (the factorization fails), where the bracket is halved. False where the bracket
-// closes without a root (the hard case, or rounding): the caller then takes the bracketed path.
-bool TrustRegionModel::boundary_from_above(double radius, TrustRegionStep &step)
+// p on the boundary from a shift above the root, none below `lower` (a shift known not to be
+// positive definite, or the smallest admissible one): |g| / radius would be the root for H = 0,
+// and a smaller radius' boundary shift lies right of this radius' root. A shift right of the root
+// has |p| < radius; Newton's iteration from there overshoots to the left, into the region the
+// monotone iteration finishes from, unless it passes lower or -lambda_min (the factorization
+// fails), where the bracket is split. False where the bracket closes without a root (the hard
+// case, or rounding): the caller then starts from the smallest admissible shift.
+bool TrustRegionModel::boundary_from_above(double radius, double lower, TrustRegionStep &step)
 {
-  double lower = not_definite_, upper = HUGE_VAL;
-  double mu = std::max(g_.norm() / radius, 2.0 * lower);
+  double upper = HUGE_VAL;
+  double mu = last_boundary_.p.size() ? last_boundary_.shift : std::max(g_.norm() / radius, 2.0 * lower);
   for (int n = 0; n < SECULAR_ITERATIONS && upper > (1.0 + CLOSEST_SHIFT_MARGIN) * lower; n++) {
     if (!factor_.factor(mu)) {
-      lower = not_definite_ = std::max(not_definite_, mu);
-      mu = std::isfinite(upper) ? 0.5 * (lower + upper) : 10.0 * mu;
+      lower = std::max(lower, mu);
+      if (indefinite_) not_definite_ = std::max(not_definite_, mu);
+      if (!std::isfinite(upper))
+        mu *= 10.0;
+      else
+        mu = upper > 4.0 * lower ? std::sqrt(lower * upper) : 0.5 * (lower + upper);
       continue;
     }
     step.shift = mu;
@@ -236,7 +242,10 @@ bool TrustRegionModel::boundary_from_above(double radius, TrustRegionStep &step)
     upper = mu;
     const Eigen::VectorXd q = factor_.solve(step.p);
     const double next = mu + (length * length / step.p.dot(q)) * (length - radius) / radius;
-    mu = next > lower ? next : 0.5 * (lower + upper);
+    if (next > lower)
+      mu = next;
+    else
+      mu = upper > 4.0 * lower ? std::sqrt(lower * upper) : 0.5 * (lower + upper);
   }
   return false;
 }
@@ -252,7 +261,7 @@ TrustRegionStep TrustRegionModel::step(double radius)
     return step;
   }
   if (!bracketed_) {
-    if (boundary_from_above(radius, step)) {
+    if (boundary_from_above(radius, not_definite_, step)) {
       remember_boundary(radius, step);
       return step;
     }
@@ -265,7 +274,12 @@ TrustRegionStep TrustRegionModel::step(double radius)
   step.shift = smallest_shift_;
   step.p = smallest_step_;
   if (step.p.norm() > radius) {
-    shift_onto_boundary(radius, step);
+    // a growing radius: from the last (smaller) radius' shift down, else up from the smallest
+    if (!(last_boundary_.p.size() && boundary_from_above(radius, smallest_shift_, step))) {
+      step.shift = smallest_shift_;
+      step.p = smallest_step_;
+      shift_onto_boundary(radius, step);
+    }
     remember_boundary(radius, step);
     return step;
   }

@@ -85,7 +85,7 @@ class TrustRegionModel {
   double last_radius_ = 0.0;
 
   bool bracket_smallest_shift();
-  bool boundary_from_above(double radius, TrustRegionStep &step);
+  bool boundary_from_above(double radius, double lower, TrustRegionStep &step);
   void shift_onto_boundary(double radius, TrustRegionStep &step);
   void remember_boundary(double radius, TrustRegionStep &step);
   double model_drop(const Eigen::VectorXd &p) const;

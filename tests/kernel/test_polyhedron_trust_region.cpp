@@ -154,7 +154,7 @@ TEST(TrustRegionStep, ExactZeroModesDoNotTurnRoundingIntoLongSteps)
 
 TEST(TrustRegionStep, OneFactoredModelServesEveryRadius)
 {
-  // shrinking radii start from the last boundary solution, growing ones from the smallest shift:
+  // shrinking radii start from the last boundary solution, growing ones from its shift down:
   // each step must be as good as a fresh model's
   Eigen::VectorXd spectrum(6);
   spectrum << -0.05, 1.0e-3, 0.1, 1.0, 4.0, 30.0;
@@ -168,7 +168,8 @@ TEST(TrustRegionStep, OneFactoredModelServesEveryRadius)
     TrustRegionModel fresh(hs, g, ZERO_MODE_SHIFT);
     const TrustRegionStep reference = fresh.step(radius);
     EXPECT_LE(step.p.norm(), 1.25 * radius) << radius;
-    EXPECT_NEAR(step.predicted, reference.predicted, 0.1 * reference.predicted) << radius;
+    // both on the boundary within its slack (|p| up to 1.25 radius, so up to ~25% more drop)
+    EXPECT_GE(step.predicted, 0.9 * reference.predicted) << radius;
     EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 8)) << radius;
   }
 }
