@@ -152,8 +152,13 @@ TEST_F(NormalModes, SoftestModeMatchesSecondDifferencesOfTheEnergy)
   const Mode mode = first_dumped_mode("crystal.modes.dump");
   ASSERT_EQ(mode.vector.size(), 27u);
   ASSERT_GT(mode.eigenvalue, 0.0);
-  const double s = 1e-4, e0 = energy();
-  const double curvature = (energy_along(mode, s) - 2.0 * e0 + energy_along(mode, -s)) / (s * s);
+  const double e0 = energy();
+  auto second_difference = [&](double s) {
+    return (energy_along(mode, s) - 2.0 * e0 + energy_along(mode, -s)) / (s * s);
+  };
+  // Richardson: the O(s^2) truncation of a soft mode of this piecewise-polynomial energy is 0.2%
+  // at s = 1e-4; rounding takes over below 1e-5
+  const double curvature = (4.0 * second_difference(5e-5) - second_difference(1e-4)) / 3.0;
   EXPECT_NEAR(curvature, mode.eigenvalue, 1e-3 * mode.eigenvalue);
 }
 
