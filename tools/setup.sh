@@ -11,8 +11,11 @@ build=${POLYHEDRON_BUILD_DIR:-$repo/build}
 lammps_debian_version=20250204+dfsg.1-2
 lammps_tree_name=lammps-4Feb2025
 
+# libopenblas0-serial: an optimized single-threaded BLAS, which Debian's alternatives then give to
+# CHOLMOD in place of the reference BLAS (3.1x on an N = 100 relaxation; threads would compete with
+# the MPI ranks for the cores)
 debian_packages=(g++ cmake ninja-build ccache pkg-config dpkg-dev xz-utils patch
-  openmpi-bin libopenmpi-dev libeigen3-dev libsuitesparse-dev libqhull-dev libyaml-dev
+  openmpi-bin libopenmpi-dev libeigen3-dev libsuitesparse-dev libopenblas0-serial libqhull-dev libyaml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-scipy python3-matplotlib)
 
