@@ -1,11 +1,15 @@
 // Cost per pair of the overlap kernel in three regimes (separated inside the cutoff, touching
-// overlaps typical of jamming, deep overlaps), and of the qhull oracle in the same run.
+// overlaps typical of jamming, deep overlaps), of the qhull oracle, and of two work floors on the
+// same poses in the same run: F1, the pose transform and one plane test of B's centre per face of
+// A; F2, all of B's vertices moved into A's frame and each tested against every plane of A.
 // Run: build/bench/bench_overlap --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "polyhedron_overlap.h"
 #include "../tests/kernel/shape_corpus.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 using namespace PolyGeom;
@@ -76,6 +80,50 @@ void BM_QhullOracle(benchmark::State &state, std::string na, std::string nb, Reg
   }
 }
 
+// the relative pose as the kernel forms it: B's body frame -> A's, B's centre in A's frame
+void relative_pose(const PosePair &p, Mat3 &rab, Vec3 &ta)
+{
+  const Mat3 ra = p.a.q.toRotationMatrix(), rb = p.b.q.toRotationMatrix();
+  rab = ra.transpose() * rb;
+  ta = ra.transpose() * (p.b.x - p.a.x);
+}
+
+void BM_FloorF1(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na);
+  const auto &list = poses(na, nb, r);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Mat3 rab;
+    Vec3 ta;
+    relative_pose(list[i++ & 255], rab, ta);
+    double farthest = -HUGE_VAL;
+    for (std::size_t f = 0; f < a.normals.size(); ++f) farthest = std::max(farthest, a.normals[f].dot(ta) - a.offsets[f]);
+    benchmark::DoNotOptimize(farthest);
+    benchmark::DoNotOptimize(rab);
+  }
+}
+
+void BM_FloorF2(benchmark::State &state, std::string na, std::string nb, Regime r)
+{
+  const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
+  const auto &list = poses(na, nb, r);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Mat3 rab;
+    Vec3 ta;
+    relative_pose(list[i++ & 255], rab, ta);
+    int inside = 0;
+    for (const Vec3 &v : b.vertices) {
+      const Vec3 w = rab * v + ta;
+      double outside = -HUGE_VAL;
+      for (std::size_t f = 0; f < a.normals.size(); ++f) outside = std::max(outside, a.normals[f].dot(w) - a.offsets[f]);
+      inside += outside < 0.0;
+    }
+    benchmark::DoNotOptimize(inside);
+  }
+}
+
 const int REGISTERED = [] {
   for (const char *name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"})
     for (Regime r : {SEPARATED, TOUCHING, DEEP}) {
@@ -84,6 +132,8 @@ const int REGISTERED = [] {
       benchmark::RegisterBenchmark(("volume_only/" + tag).c_str(), BM_Kernel, name, name, r, WANT_VOLUME);
       benchmark::RegisterBenchmark(("with_contact/" + tag).c_str(), BM_Kernel, name, name, r, WANT_ALL);
       if (r != SEPARATED) benchmark::RegisterBenchmark(("qhull_oracle/" + tag).c_str(), BM_QhullOracle, name, name, r);
+      benchmark::RegisterBenchmark(("floor_f1/" + tag).c_str(), BM_FloorF1, name, name, r);
+      benchmark::RegisterBenchmark(("floor_f2/" + tag).c_str(), BM_FloorF2, name, name, r);
     }
   return 0;
 }();
