@@ -70,10 +70,12 @@ double MinPolyhedron::relative_residual()
 
 /* ---------------------------------------------------------------------- */
 
-bool MinPolyhedron::converged(double before, double after, double residual, double floor) const
+bool MinPolyhedron::converged(double before, double after, double residual, double floor,
+                              double energy_resolution) const
 {
   if (update->etol <= 0.0 && update->ftol <= 0.0) return false;
-  const bool energy_ok = update->etol <= 0.0 || fabs(after - before) <= update->etol * fabs(before);
+  const bool energy_ok =
+      update->etol <= 0.0 || fabs(after - before) <= MAX(update->etol, energy_resolution) * fabs(before);
   const bool force_ok = update->ftol <= 0.0 || residual < MAX(update->ftol, floor);
   return energy_ok && force_ok;
 }

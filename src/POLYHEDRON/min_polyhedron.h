@@ -38,8 +38,10 @@ class MinPolyhedron : public Min {
   // global sums of |gradient|^2 and of the contact forces, and the relative residual from them
   double relative_residual();
   // the stopping test after a step that went from energy `before` to `after`; a residual below
-  // `floor` (what the coordinates' precision allows) counts as below ftol
-  bool converged(double before, double after, double residual, double floor = 0.0) const;
+  // `floor` (what the coordinates' precision allows) counts as below ftol, a relative energy change
+  // below `energy_resolution` (what the energy's rounding allows) as below etol
+  bool converged(double before, double after, double residual, double floor = 0.0,
+                 double energy_resolution = 0.0) const;
   int converged_code() const;
   // every overlap V / (V_i + V_j) is below DBL_EPSILON: the energy is zero to precision
   bool overlaps_below_precision();

@@ -396,9 +396,11 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
       // back where the last accepted step left it: forces of that state for the caller
       ecurrent = energy_force(0);
       neval++;
-      // no step lowers energy or residual: at the precision floor that is the minimum
+      // no step lowers energy or residual: at the precision floor that is the minimum, and a last
+      // energy change below the energy's resolution is rounding, not a trend
       floor_estimate = precision_floor();
-      if (niter > 1 && converged(last_before, last_after, residual_before, floor_estimate)) return converged_code();
+      if (niter > 1 && converged(last_before, last_after, residual_before, floor_estimate, ENERGY_RESOLUTION))
+        return converged_code();
       return neval >= update->max_eval ? MAXEVAL : ZEROALPHA;
     }
     eprevious = last_before = before;
