@@ -55,29 +55,29 @@ const std::vector<PosePair> &poses(const std::string &na, const std::string &nb,
   return list;
 }
 
+// the benchmark loop: `work` on the regime's poses in turn
+template <class Work> void over_poses(benchmark::State &state, const std::vector<PosePair> &list, Work work)
+{
+  std::size_t i = 0;
+  for (auto _ : state) work(list[i++ & 255]);
+}
+
 void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r, unsigned want)
 {
   const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
-  const auto &list = poses(na, nb, r);
   OverlapCalculator calc;
   Overlap out;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const PosePair &p = list[i++ & 255];
+  over_poses(state, poses(na, nb, r), [&](const PosePair &p) {
     calc.compute(a, p.a, b, p.b, out, want);
     benchmark::DoNotOptimize(out);
-  }
+  });
 }
 
 void BM_QhullOracle(benchmark::State &state, std::string na, std::string nb, Regime r)
 {
   const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
-  const auto &list = poses(na, nb, r);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const PosePair &p = list[i++ & 255];
-    benchmark::DoNotOptimize(PolyTest::oracle_volume(a, p.a, b, p.b));
-  }
+  over_poses(state, poses(na, nb, r),
+             [&](const PosePair &p) { benchmark::DoNotOptimize(PolyTest::oracle_volume(a, p.a, b, p.b)); });
 }
 
 // the relative pose as the kernel forms it: B's body frame -> A's, B's centre in A's frame
@@ -88,40 +88,37 @@ void relative_pose(const PosePair &p, Mat3 &rab, Vec3 &ta)
   ta = ra.transpose() * (p.b.x - p.a.x);
 }
 
+// how far point w (A's frame) lies outside A's farthest face plane
+double farthest_outside(const ConvexShape &a, const Vec3 &w)
+{
+  double farthest = -HUGE_VAL;
+  for (std::size_t f = 0; f < a.normals.size(); ++f) farthest = std::max(farthest, a.normals[f].dot(w) - a.offsets[f]);
+  return farthest;
+}
+
 void BM_FloorF1(benchmark::State &state, std::string na, std::string nb, Regime r)
 {
   const ConvexShape &a = PolyTest::platonic(na);
-  const auto &list = poses(na, nb, r);
-  std::size_t i = 0;
-  for (auto _ : state) {
+  over_poses(state, poses(na, nb, r), [&](const PosePair &p) {
     Mat3 rab;
     Vec3 ta;
-    relative_pose(list[i++ & 255], rab, ta);
-    double farthest = -HUGE_VAL;
-    for (std::size_t f = 0; f < a.normals.size(); ++f) farthest = std::max(farthest, a.normals[f].dot(ta) - a.offsets[f]);
-    benchmark::DoNotOptimize(farthest);
+    relative_pose(p, rab, ta);
+    benchmark::DoNotOptimize(farthest_outside(a, ta));
     benchmark::DoNotOptimize(rab);
-  }
+  });
 }
 
 void BM_FloorF2(benchmark::State &state, std::string na, std::string nb, Regime r)
 {
   const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
-  const auto &list = poses(na, nb, r);
-  std::size_t i = 0;
-  for (auto _ : state) {
+  over_poses(state, poses(na, nb, r), [&](const PosePair &p) {
     Mat3 rab;
     Vec3 ta;
-    relative_pose(list[i++ & 255], rab, ta);
+    relative_pose(p, rab, ta);
     int inside = 0;
-    for (const Vec3 &v : b.vertices) {
-      const Vec3 w = rab * v + ta;
-      double outside = -HUGE_VAL;
-      for (std::size_t f = 0; f < a.normals.size(); ++f) outside = std::max(outside, a.normals[f].dot(w) - a.offsets[f]);
-      inside += outside < 0.0;
-    }
+    for (const Vec3 &v : b.vertices) inside += farthest_outside(a, rab * v + ta) < 0.0;
     benchmark::DoNotOptimize(inside);
-  }
+  });
 }
 
 const int REGISTERED = [] {

@@ -74,6 +74,19 @@ bool bracket_lowest_shift(ShiftedFactor &factor, double zero_mode_shift, double 
   return factor.factor(upper);
 }
 
+// Newton's step on 1/|p(mu)| - 1/radius from the shift mu with step p, q = (H + mu I)^-1 p
+double secular_newton(double mu, const Eigen::VectorXd &p, const Eigen::VectorXd &q, double radius)
+{
+  const double length = p.norm();
+  return mu + (length * length / p.dot(q)) * (length - radius) / radius;
+}
+
+// the shift that splits a bracket: geometric while it spans more than 4x, else the middle
+double split(double lower, double upper)
+{
+  return upper > 4.0 * lower ? std::sqrt(lower * upper) : 0.5 * (lower + upper);
+}
+
 // lowest eigenvector of H by inverse iteration on the factored H + upper I (upper just above
 // -lambda_min, so the lowest mode dominates after a few solves); its Rayleigh quotient in lowest
 Eigen::VectorXd lowest_mode(const Sparse &h, const ShiftedFactor &factor, double &lowest)
@@ -201,9 +214,7 @@ void TrustRegionModel::shift_onto_boundary(double radius, TrustRegionStep &step)
 {
   for (int n = 0; n < SECULAR_ITERATIONS && step.p.norm() > BOUNDARY_SLACK * radius; n++) {
     if (factor_.shift() != step.shift && !factor_.factor(step.shift)) break;
-    const double length = step.p.norm();
-    const Eigen::VectorXd q = factor_.solve(step.p);
-    const double next = step.shift + (length * length / step.p.dot(q)) * (length - radius) / radius;
+    const double next = secular_newton(step.shift, step.p, factor_.solve(step.p), radius);
     if (!(next > step.shift) || !factor_.factor(next)) break;
     step.shift = next;
     step.p = factor_.solve(-g_);
@@ -226,26 +237,18 @@ bool TrustRegionModel::boundary_from_above(double radius, double lower, TrustReg
     if (!factor_.factor(mu)) {
       lower = std::max(lower, mu);
       if (indefinite_) not_definite_ = std::max(not_definite_, mu);
-      if (!std::isfinite(upper))
-        mu *= 10.0;
-      else
-        mu = upper > 4.0 * lower ? std::sqrt(lower * upper) : 0.5 * (lower + upper);
+      mu = std::isfinite(upper) ? split(lower, upper) : 10.0 * mu;
       continue;
     }
     step.shift = mu;
     step.p = factor_.solve(-g_);
-    const double length = step.p.norm();
-    if (length >= radius) {
+    if (step.p.norm() >= radius) {
       shift_onto_boundary(radius, step);
       return step.p.norm() <= BOUNDARY_SLACK * radius;
     }
     upper = mu;
-    const Eigen::VectorXd q = factor_.solve(step.p);
-    const double next = mu + (length * length / step.p.dot(q)) * (length - radius) / radius;
-    if (next > lower)
-      mu = next;
-    else
-      mu = upper > 4.0 * lower ? std::sqrt(lower * upper) : 0.5 * (lower + upper);
+    const double next = secular_newton(mu, step.p, factor_.solve(step.p), radius);
+    mu = next > lower ? next : split(lower, upper);
   }
   return false;
 }

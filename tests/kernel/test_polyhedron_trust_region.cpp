@@ -56,6 +56,16 @@ double best_sampled_drop(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, dou
   return best;
 }
 
+// a boundary solution: radius <= |p| <= 1.25 radius and (H + shift I) p = -g to `tolerance` of |g|
+void expect_boundary_solution(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const TrustRegionStep &step,
+                              double radius, double tolerance)
+{
+  EXPECT_GE(step.p.norm(), radius * (1.0 - 1e-9)) << radius;
+  EXPECT_LE(step.p.norm(), 1.25 * radius) << radius;
+  const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(h.rows(), h.cols());
+  EXPECT_LT((shifted * step.p + g).norm(), tolerance * g.norm()) << radius;
+}
+
 }    // namespace
 
 TEST(TrustRegionStep, InsideTheRegionItIsTheNewtonStep)
@@ -199,10 +209,7 @@ TEST(TrustRegionStep, LargeHessiansTakeTheSupernodalPathToTheSameStep)
   EXPECT_LT(model.lowest(), -0.09);
   for (double radius : {0.5, 5.0}) {
     const TrustRegionStep step = model.step(radius);
-    EXPECT_GE(step.p.norm(), radius * (1.0 - 1e-9));
-    EXPECT_LE(step.p.norm(), 1.25 * radius);
-    const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(n, n);
-    EXPECT_LT((shifted * step.p + g).norm(), 1e-8 * g.norm()) << radius;
+    expect_boundary_solution(h, g, step, radius, 1e-8);
     EXPECT_NEAR(step.predicted, model_drop(h, g, step.p), 1e-12 * step.predicted);
   }
 }
@@ -238,10 +245,7 @@ TEST(TrustRegionStep, AnIndefiniteBoundaryStepNeedsNoBracketOfTheSmallestShift)
     const TrustRegionStep reference = bracketed.step(radius);
     EXPECT_LT(used, bracketed.factorizations()) << radius;
     EXPECT_TRUE(step.boundary);
-    EXPECT_GE(step.p.norm(), radius * (1.0 - 1e-9));
-    EXPECT_LE(step.p.norm(), 1.25 * radius);
-    const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(8, 8);
-    EXPECT_LT((shifted * step.p + g).norm(), 1e-9 * g.norm()) << radius;
+    expect_boundary_solution(h, g, step, radius, 1e-9);
     EXPECT_GE(step.shift, 0.2) << radius;
     EXPECT_NEAR(step.predicted, reference.predicted, 0.1 * reference.predicted) << radius;
     EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 10)) << radius;
