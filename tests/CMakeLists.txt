@@ -40,6 +40,11 @@ add_test(NAME PairPolyhedronOverlap.RankInvariance
 add_test(NAME StructureTool.KnownPackings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_structure.py ${CMAKE_SOURCE_DIR})
 
+# The ensemble study driver in quick mode: run, kill -9 and resume, report (doc/study).
+add_test(NAME StudyDriver.QuickModeEndToEnd
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_study.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(StudyDriver.QuickModeEndToEnd PROPERTIES PROCESSORS 2 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
 # LAMMPS's own force-style test program (from the LAMMPS tree, built against Debian's GoogleTest and
 # libyaml instead of the copies the tree would download) on pair_style polyhedron/overlap: energies,
 # forces and stress for newton on/off, a fix nve run, restart, data file and nofdotr.

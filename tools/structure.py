@@ -8,9 +8,11 @@ usage: tools/structure.py DUMP SHAPES.poly SHAPE [--axes faces|vertices] [--bins
           quatk (as the examples write them, for OVITO) or c_q[1..4] (compute property/atom q)
           (the last snapshot is used); one shape for all particles
   --axes  direction vectors for S: face normals (cubes) or vertex directions (octahedra)
-Writes PREFIX_rdf.csv (r/R_min, g, F) and prints S and the director. Needs Debian's numpy.
+Writes PREFIX_rdf.csv (r/R_min, g, F, and the longitudinal and transverse correlations along the
+director, Fig. 10) and prints S and the director. Needs Debian's numpy.
 """
 import argparse
+import sys
 
 import numpy as np
 
@@ -94,6 +96,24 @@ def rdf_and_angular(x, rot, normals, box, bins):
     return centres / r_min, g, angular, r_min
 
 
+def anisotropic_correlations(x, box, director, bins):
+    """Fig. 10: pair separations projected on the director (longitudinal) and on the plane normal
+    to it (transverse), histogrammed in units of R_min up to half the box, each divided by its
+    mean over the bins (the paper plots them relative to their means)."""
+    n = len(x)
+    d = x[None, :, :] - x[:, None, :]
+    d -= box * np.round(d / box)
+    d = d[np.triu_indices(n, 1)]
+    along = np.abs(d @ director)
+    across = np.linalg.norm(d - np.outer(d @ director, director), axis=1)
+    edges = np.linspace(0, 0.5 * box.min(), bins + 1)
+    out = []
+    for values in (along, across):
+        counts = np.histogram(values, edges)[0].astype(float)
+        out.append(counts / counts.mean() if counts.mean() > 0 else counts)
+    return out
+
+
 def nematic_order(rot, axes):
     """Appendix E: match each particle's axes to a reference particle's, one nematic tensor per
     matched axis set, S = largest eigenvalue over the sets, director = its eigenvector."""
@@ -139,10 +159,11 @@ def main():
     r, g, angular, r_min = rdf_and_angular(x, rot, normals, box, a.bins)
     axes = unique_directions(normals if a.axes == "faces" else vertices)
     s, director = nematic_order(rot, axes)
+    longitudinal, transverse = anisotropic_correlations(x, box, director, a.bins)
     out = a.out or a.dump
     with open(out + "_rdf.csv", "w") as f:
-        f.write("r_over_rmin,g,F\n")
-        for row in zip(r, g, angular):
+        f.write("r_over_rmin,g,F,longitudinal,transverse\n")
+        for row in zip(r, g, angular, longitudinal, transverse):
             f.write(",".join(f"{v:.8g}" for v in row) + "\n")
     print(f"R_min {r_min:.6g}  nematic S {s:.6f}  director {director[0]:.4f} {director[1]:.4f} {director[2]:.4f}")
     print(f"wrote {out}_rdf.csv")

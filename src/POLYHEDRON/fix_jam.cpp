@@ -23,7 +23,9 @@ using namespace LAMMPS_NS;
 static const char *STAGE_NAMES[] = {"consolidate", "expand", "done"};
 static constexpr int RECORD_DOUBLES = 20;
 // first value of the restart block; older blocks began with the (positive) target energy
-static constexpr double RESTART_FORMAT = -2.0;
+// format -3 added the protocol's overshoot energy to its state; -2 files (one entry fewer) still resume
+static constexpr double RESTART_FORMAT = -3.0;
+static constexpr double RESTART_FORMAT_WITHOUT_OVERSHOOT = -2.0;
 // relative residual that ends a relaxation with the POLYHEDRON min styles, unless given
 static constexpr double DEFAULT_FTOL = 1.0e-10;
 
@@ -39,6 +41,7 @@ const char *JamRecord::stop_name() const
     case Min::MAXITER: return "maxiter";
     case Min::MAXEVAL: return "maxeval";
     case Min::MAXVDOTF: return "uphill";
+    case Min::TRSMALL: return "stalled";
     default: return "linesearch";
   }
 }
@@ -143,7 +146,8 @@ void FixJam::write_restart(FILE *fp)
 void FixJam::restart(char *buf)
 {
   const double *list = (const double *) buf;
-  if (list[0] != RESTART_FORMAT)
+  const bool without_overshoot = list[0] == RESTART_FORMAT_WITHOUT_OVERSHOOT;
+  if (list[0] != RESTART_FORMAT && !without_overshoot)
     error->all(FLERR, "Fix jam {}: the restart file holds the protocol of an older POLYHEDRON version; "
                "start the protocol again", id);
   list++;
@@ -156,7 +160,7 @@ void FixJam::restart(char *buf)
                  id, PARAMETER_NAMES[k], list[k], now[k]);
   strained = list[NPARAMETERS] != 0.0;
   list += NPARAMETERS + 1;
-  const std::size_t nstate = protocol.state().size();
+  const std::size_t nstate = protocol.state().size() - (without_overshoot ? 1 : 0);
   protocol.restore(std::vector<double>(list, list + nstate));
   const int nrecords = (int) list[nstate];
   history.clear();

@@ -42,6 +42,8 @@ using namespace LAMMPS_NS;
 // energy changes this small relative to the energy are rounding, not a trend (near jamming the
 // overlap volumes' rounding reaches a few 1e-12 of the energy)
 static constexpr double ENERGY_RESOLUTION = 1.0e-11;
+// accepted steps in a row below the energy's resolution that must at least halve the residual
+static constexpr int STALL_STEPS = 200;
 // relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
 // rigid translation of the packing)
 static constexpr double ZERO_MODE_SHIFT = 1.0e-10;
@@ -354,6 +356,8 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
   hessian_current = false;
   double last_before = ecurrent, last_after = ecurrent;    // energies around the last accepted step
   double residual = relative_residual();                    // of the current state
+  int unresolved = 0;                  // accepted steps in a row that changed the energy below its resolution
+  double residual_unresolved = 0.0;    // the residual before the first of them
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     const bigint ntimestep = ++update->ntimestep;
@@ -366,7 +370,7 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
       gather_hessian();
     }
     hessian_current = false;
-    bool accepted = false, extendable = false;
+    bool accepted = false, extendable = false, accepted_resolved = false;
     double accepted_length = 0.0;
     double residual_after = residual_before;
     while (!accepted) {
@@ -379,6 +383,7 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
       const double drop = before - ecurrent;
       const bool resolved = fabs(drop) > ENERGY_RESOLUTION * fabs(before);
       accepted = resolved ? drop > 0.0 : residual_after < residual_before;
+      accepted_resolved = accepted && resolved;
       extendable = accepted && resolved && length > 0.9 * radius;
       accepted_length = length;
       if (resolved)
@@ -408,6 +413,18 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     residual = residual_after;
     floor_estimate = precision_floor();
     if (converged(before, ecurrent, residual_after, floor_estimate) && !at_saddle()) return converged_code();
+    // steps accepted on the residual alone that do not halve it in STALL_STEPS tries crawl on a
+    // floor the precision estimate misses (seen on a 25-cube state near E = 5e-11): stop, not in
+    // equilibrium, instead of crawling for hours
+    if (accepted_resolved) {
+      unresolved = 0;
+    } else {
+      if (unresolved == 0) residual_unresolved = residual_before;
+      if (++unresolved == STALL_STEPS) {
+        if (residual_after > 0.5 * residual_unresolved) return TRSMALL;
+        unresolved = 0;
+      }
+    }
     const int stop = finish_step(ntimestep);
     if (stop != KEEP_GOING) return stop;
   }

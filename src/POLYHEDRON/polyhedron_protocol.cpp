@@ -18,6 +18,13 @@ double JamProtocol::expansion_strain(double energy) const
   return scale_ * par_.gamma * std::pow(energy, 1.0 / (3.0 * par_.exponent));
 }
 
+bool JamProtocol::stays_above_target(double energy, double previous) const
+{
+  if (previous <= 0.0 || applied_ == 0.0) return false;
+  const double decrease_per_strain = (previous - energy) / std::fabs(applied_);
+  return energy - decrease_per_strain * std::fabs(eps_) > par_.target;
+}
+
 bool JamProtocol::backs_off(double energy) const
 {
   return par_.backoff > 0.0 && last_energy_ > 0.0 && applied_ > 0.0 && energy * par_.backoff < last_energy_ &&
@@ -35,6 +42,8 @@ void JamProtocol::observe(double energy, bool has_contacts)
   ++stage_steps_;
   applied_ = pending_;
   if (stage_ == JamStage::CONSOLIDATE) {
+    const double overshoot_before = overshoot_energy_;
+    overshoot_energy_ = 0.0;
     if (energy < 0.25 * par_.target) {
       seen_low_ = true;
       pending_ = eps_;
@@ -48,8 +57,14 @@ void JamProtocol::observe(double energy, bool has_contacts)
       // a start above the target: back off whole steps until the energy is low
       pending_ = -eps_;
     } else {
+      // the paper's step: expand by 3/4 of the strain and quarter it; those steps add up to |eps_|
+      // at most, so where the last expansion's energy decrease, extrapolated linearly over that
+      // remainder, stays above the target (the compression jammed a rearranged packing above the
+      // target at the density it came from) the strain is kept, not quartered, or the recursion
+      // would converge above the target and never end
       pending_ = -0.75 * eps_;
-      eps_ *= 0.25;
+      if (!stays_above_target(energy, overshoot_before)) eps_ *= 0.25;
+      overshoot_energy_ = energy;
     }
     if (stage_ == JamStage::CONSOLIDATE && stage_steps_ >= par_.max_steps) stage_ = JamStage::DONE;
   } else if (stage_ == JamStage::EXPAND) {
@@ -87,12 +102,13 @@ std::vector<double> JamProtocol::state() const
 {
   return {(double) stage_,     eps_, pending_, (double) steps_, (double) stage_steps_, consolidated_ ? 1.0 : 0.0,
           seen_low_ ? 1.0 : 0.0, scale_, last_energy_,    applied_, (double) reconsolidations_,
-          undoing_ ? 1.0 : 0.0};
+          undoing_ ? 1.0 : 0.0, overshoot_energy_};
 }
 
 void JamProtocol::restore(const std::vector<double> &s)
 {
-  if (s.size() != 12) throw std::invalid_argument("JamProtocol::restore: wrong state size");
+  // 12 entries: a restart file written before the overshoot energy was kept
+  if (s.size() != 12 && s.size() != 13) throw std::invalid_argument("JamProtocol::restore: wrong state size");
   stage_ = (JamStage) (int) s[0];
   eps_ = s[1];
   pending_ = s[2];
@@ -105,6 +121,7 @@ void JamProtocol::restore(const std::vector<double> &s)
   applied_ = s[9];
   reconsolidations_ = (int) s[10];
   undoing_ = s[11] != 0.0;
+  overshoot_energy_ = s.size() > 12 ? s[12] : 0.0;
 }
 
 }    // namespace PolyGeom

@@ -75,9 +75,11 @@ class JamProtocol {
   double applied_ = 0.0;       // the strain that led to the state being observed
   int reconsolidations_ = 0;   // times a rearranged packing was consolidated again
   bool undoing_ = false;       // the state being observed is the relaxation after an undo
+  double overshoot_energy_ = 0.0;    // of the previous consolidation state if it was above E_t (0: not)
 
   double expansion_strain(double energy) const;
   bool backs_off(double energy) const;
+  bool stays_above_target(double energy, double previous) const;
 };
 
 }    // namespace PolyGeom

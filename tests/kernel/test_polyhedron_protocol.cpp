@@ -135,3 +135,41 @@ TEST(PolyhedronProtocol, APackingThatStaysBelowTheFloorAfterAnUndoIsConsolidated
   resumed.restore(protocol.state());
   EXPECT_EQ(resumed.reconsolidations(), 1);
 }
+
+// A compression that jams a rearranged packing: below E_t/4 before it, and after it an energy that
+// falls linearly with expansion but is 1.1 E_t at the density it came from. The paper's quartered
+// expansions add up to that density and never reach E_t (the study's cube at E_t = 3.2e-8 ran its
+// 2000 steps there); keeping the strain where the extrapolation cannot reach E_t consolidates it.
+TEST(PolyhedronProtocol, AJammedOvershootThatTheQuarteredStepsCannotBringBelowTheTargetKeepsItsStrain)
+{
+  JamParameters par;
+  JamProtocol protocol(par);
+  double log_volume = 0.0;    // ln(V / V before the compression)
+  bool compressed = false;
+  while (protocol.stage() == JamStage::CONSOLIDATE && protocol.steps() < 200) {
+    log_volume += std::log1p(protocol.pending_strain());
+    compressed = compressed || log_volume < 0.0;
+    const double e = compressed ? std::max(0.0, par.target * (1.1 - 40.0 * log_volume)) : 0.1 * par.target;
+    protocol.observe(e, true);
+  }
+  EXPECT_TRUE(protocol.consolidated());
+  EXPECT_LT(protocol.steps(), 30);
+  EXPECT_GT(log_volume, 0.0);    // past the density the compression started from
+}
+
+TEST(PolyhedronProtocol, TheOvershootEnergySurvivesTheStateRoundTrip)
+{
+  JamParameters par;
+  JamProtocol a(par);
+  a.observe(0.1 * par.target, true);
+  a.observe(3.0 * par.target, true);    // overshoot
+  JamProtocol b(par);
+  b.restore(a.state());
+  a.observe(2.0 * par.target, true);
+  b.observe(2.0 * par.target, true);
+  EXPECT_EQ(a.state(), b.state());
+  std::vector<double> old = a.state();
+  old.pop_back();    // a state from before the overshoot energy was kept still restores
+  JamProtocol c(par);
+  EXPECT_NO_THROW(c.restore(old));
+}

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks of tools/structure.py on packings with known answers: an aligned simple-cubic crystal of
 cubes (S = 1, face-face anti-alignment F = -1 at the nearest-neighbour distance, first g(r) peak
-at R_min) and uniformly random orientations (S small). usage: test_structure.py REPO_ROOT"""
+at R_min, longitudinal and transverse correlations only at lattice distances) and uniformly random orientations (S small). usage: test_structure.py REPO_ROOT"""
 import os
 import subprocess
 import sys
@@ -15,7 +15,7 @@ shapes = os.path.join(root, "potentials", "platonic.poly")
 failures = []
 
 
-def check(name, ok, detail):
+def check(name, ok, detail=""):
     print(f"{'ok' if ok else 'FAIL'}: {name} ({detail})")
     if not ok:
         failures.append(name)
@@ -52,6 +52,19 @@ with tempfile.TemporaryDirectory() as work:
     width = rows["r_over_rmin"][1] - rows["r_over_rmin"][0]
     check("first g(r) shell at R_min", abs(first["r_over_rmin"] - 1.0) <= width, f"r/R_min = {first['r_over_rmin']:.4f}")
     check("face-face anti-alignment F = -1 there", abs(first["F"] + 1.0) < 1e-12, f"F = {first['F']:.15f}")
+    # unrotated, the director is a lattice axis: separations project onto multiples of the spacing
+    # along it and onto sqrt(i^2 + j^2) spacings across it
+    dump = os.path.join(work, "aligned.dump")
+    write_dump(dump, grid, np.tile([1.0, 0.0, 0.0, 0.0], (len(grid), 1)), 6 * 1.02)
+    s, rows = run(dump, "--bins", "60")
+    r = rows["r_over_rmin"]
+    def only_at(column, distances):
+        occupied = r[rows[column] > 0]
+        return all(np.min(np.abs(occupied[:, None] - distances[None, :]), axis=1) <= width)
+    check("longitudinal correlation only at multiples of the spacing",
+          only_at("longitudinal", np.arange(4.0)), f"occupied r/R_min {np.round(r[rows['longitudinal'] > 0], 3)}")
+    planar = np.unique(np.sqrt(np.add.outer(np.arange(4.0) ** 2, np.arange(4.0) ** 2)).ravel())
+    check("transverse correlation only at planar lattice distances", only_at("transverse", planar))
 
     rng = np.random.default_rng(7)
     q = rng.normal(size=(len(grid), 4))
@@ -64,5 +77,5 @@ with tempfile.TemporaryDirectory() as work:
     check("random orientations: S well below 1", s < 0.65, f"S = {s:.4f}")
     check("random orientations: F above -1", np.nanmin(rows["F"]) > -0.999, f"min F = {np.nanmin(rows['F']):.4f}")
 
-print(f"{5 - len(failures)} passed, {len(failures)} failed")
+print(f"{7 - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

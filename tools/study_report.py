@@ -1,0 +1,236 @@
+"""Tables, figures and summary.json of the ensemble study from its raw results (tools/study.py).
+
+Phase rule (doc/study/index.rst): from a start's own numbers, never by hand. S is the App. E
+nematic order of the final state with face normals as axes, beta the fitted energy exponent.
+  ordered            S >= 0.99 and beta < 3   (face-face contacts: E ~ dphi^2; the paper's
+                                               layered cubes and dodecahedra crystal)
+  partially ordered  S >= 0.99 and beta >= 3  (aligned but jammed through edge-face contacts:
+                                               the paper's 'cubes edge', beta near 4)
+  disordered         S < 0.99                 (beta near 6)
+  unfitted           no beta (fewer than 3 fitted states)
+"""
+import csv
+import glob
+import json
+import os
+
+import numpy as np
+from scipy import stats
+
+import structure
+
+ORDERED_S = 0.99
+ORDERED_BETA = 3.0
+PAPER_NAMES = {("cube", "ordered"): "layered cubes", ("cube", "partially ordered"): "cubes edge",
+               ("dodecahedron", "ordered"): "dodecahedra crystal"}
+# Table I (phi_J, 95% CI; psi) and Table II (beta, largest deviation) of the paper, N = 25, E_t = 3.2e-5
+PAPER_PSI = {"tetrahedron": 0.671, "octahedron": 0.846, "dodecahedron": 0.910, "icosahedron": 0.939, "cube": 0.806}
+PAPER_PHI_J = {("tetrahedron", "disordered"): (0.611, 0.037), ("octahedron", "disordered"): (0.677, 0.011),
+               ("dodecahedron", "disordered"): (0.684, 0.009), ("icosahedron", "disordered"): (0.727, 0.029),
+               ("cube", "disordered"): (0.773, 0.057), ("cube", "partially ordered"): (0.796, 0.051),
+               ("dodecahedron", "ordered"): (0.838, None), ("cube", "ordered"): (0.926, None)}
+PAPER_BETA = {("tetrahedron", "disordered"): (6.34, 0.92), ("dodecahedron", "disordered"): (5.44, 0.08),
+              ("octahedron", "disordered"): (5.67, 0.24), ("icosahedron", "disordered"): (5.47, 0.58),
+              ("cube", "disordered"): (5.49, 0.91), ("cube", "partially ordered"): (4.61, 0.29),
+              ("dodecahedron", "ordered"): (2.22, 0.22), ("cube", "ordered"): (1.99, 0.14)}
+PAPER_ORDERED_FREQUENCY = {"dodecahedron": 0.6, "cube": 0.5}    # Sec. IV A: crystal / layered
+SHAPES = ["tetrahedron", "octahedron", "dodecahedron", "icosahedron", "cube"]
+
+
+def value(fit, digits=4):
+    return "undefined" if fit["value"] is None else f"{fit['value']:.{digits}f}"
+
+
+def phase(record):
+    beta = record["jam"]["beta"]["value"]
+    if beta is None:
+        return "unfitted"
+    if record["structure"]["S"] < ORDERED_S:
+        return "disordered"
+    return "ordered" if beta < ORDERED_BETA else "partially ordered"
+
+
+def phase_name(shape, label):
+    return PAPER_NAMES.get((shape, label), label)
+
+
+def load(out):
+    records = []
+    for path in sorted(glob.glob(os.path.join(out, "raw", "*.json"))):
+        with open(path) as f:
+            r = json.load(f)
+        with open(path[:-5] + ".csv") as f:
+            r["rows"] = list(csv.DictReader(f))
+        r["phase"] = phase(r)
+        records.append(r)
+    return records
+
+
+def fitted_states(record):
+    """The states the fits used: equilibrium states of the last expansion inside the fit's phi range."""
+    rows = record["rows"]
+    last = max((k + 1 for k, r in enumerate(rows) if r["stage"] == "consolidate"), default=0)
+    lo, hi = record["jam"]["fit_phi_range"] or (1.0, 0.0)
+    return [r for r in rows[last:] if r["stage"] == "expand" and r["equilibrium"] == "1"
+            and r["undone"] == "0" and lo <= float(r["phi"]) <= hi]
+
+
+def mean_interval(values, level=0.95):
+    """Mean and the half-width of its Student-t interval; None where fewer than 2 values."""
+    v = np.asarray(values, float)
+    if len(v) < 2:
+        return (float(v[0]) if len(v) else None), None
+    return float(v.mean()), float(stats.t.ppf(0.5 + level / 2, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v)))
+
+
+def binomial_interval(k, n):
+    ci = stats.binomtest(k, n).proportion_ci(0.95, method="exact")
+    return [float(ci.low), float(ci.high)]
+
+
+def sphericity(poly, shape):
+    """psi = pi^(1/3) (6 V)^(2/3) / A of the shape as stored (Table I's psi)."""
+    vertices, faces = structure.read_shape(poly, shape)
+    area = volume = 0.0
+    for f in faces:
+        p = vertices[f]
+        for a, b in zip(p[1:-1], p[2:]):
+            area += 0.5 * np.linalg.norm(np.cross(a - p[0], b - p[0]))
+            volume += np.dot(p[0], np.cross(a, b)) / 6.0
+    return float(np.pi ** (1 / 3) * (6 * abs(volume)) ** (2 / 3) / area)
+
+
+def random_orientation_s(poly, shape, n, samples=300):
+    """Mean S of n uniformly random orientations (seeded): the finite-N floor that the App. E axis
+    matching gives a disordered packing (higher with more axes to match)."""
+    vertices, faces = structure.read_shape(poly, shape)
+    axes = structure.unique_directions(structure.face_normals(vertices, faces))
+    rng = np.random.default_rng(2010)
+    values = []
+    for _ in range(samples):
+        q = rng.normal(size=(n, 4))
+        values.append(structure.nematic_order(structure.rotation_matrices(q / np.linalg.norm(q, axis=1)[:, None]), axes)[0])
+    return float(np.mean(values))
+
+
+def groups(records):
+    keys = sorted({(r["shape"], r["N"], r["E_t"]) for r in records},
+                  key=lambda k: (SHAPES.index(k[0]), k[1], -k[2]))
+    return [(k, [r for r in records if (r["shape"], r["N"], r["E_t"]) == k]) for k in keys]
+
+
+def summary(records):
+    out = []
+    for (shape, n, target), ensemble in groups(records):
+        fitted = [r for r in ensemble if r["phase"] != "unfitted"]
+        ordered = sum(r["phase"] == "ordered" for r in fitted)
+        out.append({"shape": shape, "N": n, "E_t": target, "phase": "all", "starts": len(ensemble),
+                    "fitted": len(fitted), "ordered": ordered,
+                    "partially_ordered": sum(r["phase"] == "partially ordered" for r in fitted),
+                    "ordered_frequency": ordered / len(fitted) if fitted else None,
+                    "ordered_ci95": binomial_interval(ordered, len(fitted)) if fitted else None})
+        for label in ("disordered", "partially ordered", "ordered", "unfitted"):
+            members = [r for r in ensemble if r["phase"] == label]
+            if members:
+                out.append(phase_record(shape, n, target, label, members))
+    return out
+
+
+def phase_record(shape, n, target, label, members):
+    phi, phi_ci = mean_interval([r["jam"]["phi_J"]["value"] for r in members if r["jam"]["phi_J"]["value"] is not None])
+    z, z_ci = mean_interval([r["jam"]["Z_J"]["value"] for r in members if r["jam"]["Z_J"]["value"] is not None])
+    betas = np.array([r["jam"]["beta"]["value"] for r in members if r["jam"]["beta"]["value"] is not None])
+    return {"shape": shape, "N": n, "E_t": target, "phase": phase_name(shape, label), "starts": len(members),
+            "phi_J_mean": phi, "phi_J_ci95": phi_ci,
+            "beta_mean": float(betas.mean()) if len(betas) else None,
+            "beta_maxdev": float(np.abs(betas - betas.mean()).max()) if len(betas) else None,
+            "Z_J_mean": z, "Z_J_ci95": z_ci,
+            "S_mean": float(np.mean([r["structure"]["S"] for r in members])),
+            "wall_s_mean": float(np.mean([r["wall_s"] for r in members]))}
+
+
+def report(out, poly):
+    records = load(out)
+    if not records:
+        raise SystemExit(f"no raw results in {out}/raw: run 'tools/study.py run MODE' first")
+    rows = summary(records)
+    psi = {s: sphericity(poly, s) for s in SHAPES}
+    for r in rows:
+        r["S_random_mean"] = random_orientation_s(poly, r["shape"], r["N"])
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    import study_figures    # matplotlib only where figures are drawn
+    figures = study_figures.draw(records, rows, psi, out)
+    with open(os.path.join(out, "results.rst"), "w") as f:
+        f.write(results_page(records, rows, psi, figures))
+    print(f"{len(records)} starts: wrote {out}/summary.json, {out}/results.rst and {len(figures)} figures")
+
+
+def fmt(x, digits=3):
+    return "--" if x is None else f"{x:.{digits}f}"
+
+
+def table(header, lines):
+    widths = [max(len(str(c)) for c in col) for col in zip(header, *lines)]
+    rule = "  ".join("=" * w for w in widths)
+    row = lambda cells: "  ".join(str(c).ljust(w) for c, w in zip(cells, widths)).rstrip()
+    return "\n".join([rule, row(header), rule] + [row(l) for l in lines] + [rule, ""])
+
+
+def results_page(records, rows, psi, figures):
+    n25 = [r for r in rows if r["N"] == 25 and r["E_t"] == 3.2e-5]
+    text = [".. generated by tools/study.py report from raw/; do not edit\n",
+            f"Starts recorded: {len(records)}; LAMMPS {sorted({r['lammps'] for r in records})[0]}; "
+            f"total wall time {sum(r['wall_s'] for r in records) / 60:.1f} min of one rank each.\n",
+            "Table I: phi_J at N = 25, E_t = 3.2e-5 (mean and 95% Student-t interval over the starts of a phase)\n",
+            table(["shape", "phase", "starts", "psi (paper)", "phi_J", "paper phi_J", "Z_J", "S", "S random"],
+                  [[r["shape"], r["phase"], r["starts"], f"{psi[r['shape']]:.3f} ({PAPER_PSI[r['shape']]:.3f})",
+                    pm(r["phi_J_mean"], r["phi_J_ci95"], 4), paper_phi(r), pm(r["Z_J_mean"], r["Z_J_ci95"], 2),
+                    fmt(r["S_mean"], 4), fmt(r["S_random_mean"], 3)]
+                   for r in n25 if r["phase"] != "all"]),
+            "Table II: beta at N = 25, E_t = 3.2e-5 (mean and largest deviation from it)\n",
+            table(["shape", "phase", "starts", "beta", "paper beta"],
+                  [[r["shape"], r["phase"], r["starts"], pm(r["beta_mean"], r["beta_maxdev"], 2), paper_beta(r)]
+                   for r in n25 if r["phase"] not in ("all", "unfitted")]),
+            "Ordering frequency (ordered starts among fitted ones; exact binomial 95% interval)\n",
+            table(["shape", "N", "E_t", "ordered / fitted", "partially ordered", "frequency", "95% interval", "paper"],
+                  [[r["shape"], r["N"], f"{r['E_t']:.1e}", f"{r['ordered']} / {r['fitted']}", r["partially_ordered"],
+                    fmt(r["ordered_frequency"], 2),
+                    "--" if r["ordered_ci95"] is None else f"[{r['ordered_ci95'][0]:.2f}, {r['ordered_ci95'][1]:.2f}]",
+                    paper_frequency(r)]
+                   for r in rows if r["phase"] == "all"]),
+            "All ensembles by phase\n",
+            table(["shape", "N", "E_t", "phase", "starts", "phi_J", "beta", "Z_J", "S", "wall s / start"],
+                  [[r["shape"], r["N"], f"{r['E_t']:.1e}", r["phase"], r["starts"], pm(r["phi_J_mean"], r["phi_J_ci95"], 4),
+                    pm(r["beta_mean"], r["beta_maxdev"], 2), pm(r["Z_J_mean"], r["Z_J_ci95"], 2), fmt(r["S_mean"], 4),
+                    fmt(r["wall_s_mean"], 1)]
+                   for r in rows if r["phase"] != "all"])]
+    for name, caption in figures:
+        text.append(f".. figure:: {name}\n\n   {caption}\n")
+    return "\n".join(text)
+
+
+def pm(x, dx, digits):
+    return "--" if x is None else f"{x:.{digits}f}" + ("" if dx is None else f" +- {dx:.{digits}f}")
+
+
+def paper_phi(r):
+    v = PAPER_PHI_J.get((r["shape"], phase_key(r)))
+    return "--" if v is None else pm(v[0], v[1], 3)
+
+
+def paper_beta(r):
+    v = PAPER_BETA.get((r["shape"], phase_key(r)))
+    return "--" if v is None else pm(v[0], v[1], 2)
+
+
+def paper_frequency(r):
+    """Sec. IV: 60% of the dodecahedra crystallized, 50% of the cubes layered, the other N = 25
+    spectra unimodal, no ordering at N = 100 and 400."""
+    return f"{PAPER_ORDERED_FREQUENCY.get(r['shape'], 0.0) if r['N'] == 25 else 0.0:.2f}"
+
+
+def phase_key(r):
+    """The rule's label of a summary record (whose phase carries the paper's name)."""
+    return next((label for (shape, label), name in PAPER_NAMES.items() if shape == r["shape"] and name == r["phase"]),
+                r["phase"])
