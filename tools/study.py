@@ -138,6 +138,8 @@ def run(mode, out, jobs, ranks):
             s = todo.pop(0)
             directory = os.path.join(work, s["name"])
             os.makedirs(directory, exist_ok=True)
+            # a killed start goes on from its restart file; its wall time is then that of the rest only
+            s = dict(s, resumed=os.path.exists(os.path.join(directory, f"jam_{s['name']}.restart")))
             process = subprocess.Popen(lammps_command(s, ranks), cwd=directory, env=env,
                                        stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
             running.append((s, directory, process, time.time()))

@@ -21,11 +21,12 @@
 using namespace LAMMPS_NS;
 
 static const char *STAGE_NAMES[] = {"consolidate", "expand", "done"};
-static constexpr int RECORD_DOUBLES = 20;
+static constexpr int RECORD_DOUBLES = 21;
 // first value of the restart block; older blocks began with the (positive) target energy
-// format -3 added the protocol's overshoot energy to its state; -2 files (one entry fewer) still resume
+// format -3 added the modulus parameter, the protocol's overshoot energy and G per state; -2
+// files (one entry fewer in each) still resume
 static constexpr double RESTART_FORMAT = -3.0;
-static constexpr double RESTART_FORMAT_WITHOUT_OVERSHOOT = -2.0;
+static constexpr double RESTART_FORMAT_2 = -2.0;
 // relative residual that ends a relaxation with the POLYHEDRON min styles, unless given
 static constexpr double DEFAULT_FTOL = 1.0e-10;
 
@@ -52,7 +53,7 @@ const char *JamRecord::stop_name() const
 
 FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), etol_consolidate(-1.0), etol_expand(-1.0), ftol(-1.0), maxiter(1000000),
-    maxeval(10000000), file("jam"), restart_every(0), strained(false)
+    maxeval(10000000), file("jam"), restart_every(0), strained(false), modulus(false)
 {
   restart_global = 1;
   if (igroup != 0) error->all(FLERR, "Fix jam: the protocol strains the whole box, so its group must be all, not {}", arg[1]);
@@ -85,6 +86,7 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
     else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
     else if (strcmp(key, "file") == 0) file = value;
+    else if (strcmp(key, "modulus") == 0) modulus = utils::logical(FLERR, value, false, lmp) == 1;
     else if (strcmp(key, "restart") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Fix jam: keyword restart needs N and a file name");
       restart_every = utils::inumeric(FLERR, value, false, lmp);
@@ -104,7 +106,7 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
 
 static const char *const PARAMETER_NAMES[] = {"target",           "strain",      "gamma", "floor",   "maxsteps",
                                               "etol_consolidate", "etol_expand", "ftol",  "maxiter", "maxeval",
-                                              "backoff"};
+                                              "backoff",          "modulus"};
 static constexpr int NPARAMETERS = sizeof(PARAMETER_NAMES) / sizeof(PARAMETER_NAMES[0]);
 
 std::vector<double> FixJam::parameter_list() const
@@ -112,7 +114,7 @@ std::vector<double> FixJam::parameter_list() const
   const auto &par = protocol.parameters();
   return {par.target,       par.strain,  par.gamma, par.floor,        (double) par.max_steps,
           etol_consolidate, etol_expand, ftol,      (double) maxiter, (double) maxeval,
-          par.backoff};
+          par.backoff,      modulus ? 1.0 : 0.0};
 }
 
 void FixJam::write_restart(FILE *fp)
@@ -129,7 +131,7 @@ void FixJam::write_restart(FILE *fp)
                                         r.z[0],           r.z[1],          r.z[2],     r.z[3],        r.z[4],
                                         r.z[5],           r.pressure,      r.iterations, r.evaluations, r.residual,
                                         r.residual_floor, (double) r.stop, r.z_backbone, r.rattlers,
-                                        r.undone ? 1.0 : 0.0};
+                                        r.undone ? 1.0 : 0.0, r.shear_modulus};
     list.insert(list.end(), row, row + RECORD_DOUBLES);
   }
   if (comm->me == 0) {
@@ -146,29 +148,33 @@ void FixJam::write_restart(FILE *fp)
 void FixJam::restart(char *buf)
 {
   const double *list = (const double *) buf;
-  const bool without_overshoot = list[0] == RESTART_FORMAT_WITHOUT_OVERSHOOT;
-  if (list[0] != RESTART_FORMAT && !without_overshoot)
+  const bool format_2 = list[0] == RESTART_FORMAT_2;
+  if (list[0] != RESTART_FORMAT && !format_2)
     error->all(FLERR, "Fix jam {}: the restart file holds the protocol of an older POLYHEDRON version; "
                "start the protocol again", id);
   list++;
+  // a format -2 file has no modulus parameter (it measured none), overshoot energy or G per state
+  const int nparameters = NPARAMETERS - (format_2 ? 1 : 0), record_doubles = RECORD_DOUBLES - (format_2 ? 1 : 0);
+  std::vector<double> stored(list, list + nparameters);
+  if (format_2) stored.push_back(0.0);
   const std::vector<double> now = parameter_list();
   for (int k = 0; k < NPARAMETERS; k++)
-    if (list[k] != now[k])
+    if (stored[k] != now[k])
       error->all(FLERR,
                  "Fix jam {}: the restart file's protocol has {} {:.17g}, this fix command {:.17g}; "
                  "resume with the parameters the run started with",
-                 id, PARAMETER_NAMES[k], list[k], now[k]);
-  strained = list[NPARAMETERS] != 0.0;
-  list += NPARAMETERS + 1;
-  const std::size_t nstate = protocol.state().size() - (without_overshoot ? 1 : 0);
+                 id, PARAMETER_NAMES[k], stored[k], now[k]);
+  strained = list[nparameters] != 0.0;
+  list += nparameters + 1;
+  const std::size_t nstate = protocol.state().size() - (format_2 ? 1 : 0);
   protocol.restore(std::vector<double>(list, list + nstate));
   const int nrecords = (int) list[nstate];
   history.clear();
   for (int n = 0; n < nrecords; n++) {
-    const double *row = list + nstate + 1 + n * RECORD_DOUBLES;
+    const double *row = list + nstate + 1 + n * record_doubles;
     history.push_back({(int) row[0], (int) row[1], row[2], row[3], row[4],
                        {row[5], row[6], row[7], row[8], row[9], row[10]}, row[17], row[18], row[11], row[12],
-                       row[13], row[14], row[15], (int) row[16], row[19] != 0.0});
+                       row[13], row[14], row[15], (int) row[16], row[19] != 0.0, format_2 ? 0.0 : row[20]});
   }
 }
 
@@ -190,7 +196,7 @@ PolyGeom::JammingFit FixJam::fit(bool backbone) const
   std::size_t first = 0;
   for (std::size_t k = 0; k < history.size(); k++)
     if (history[k].stage == (int) PolyGeom::JamStage::CONSOLIDATE) first = k + 1;
-  std::vector<double> phi, e, d, z, p;
+  std::vector<double> phi, e, d, z, p, g;
   for (std::size_t k = first; k < history.size(); k++) {
     const JamRecord &r = history[k];
     if (r.stage != (int) PolyGeom::JamStage::EXPAND || r.undone || !in_equilibrium(r)) continue;
@@ -199,8 +205,9 @@ PolyGeom::JammingFit FixJam::fit(bool backbone) const
     d.push_back(r.depth);
     z.push_back(backbone ? r.z_backbone : r.z[0]);
     p.push_back(r.pressure);
+    g.push_back(r.shear_modulus);
   }
-  return PolyGeom::fit_jamming(phi, e, d, z, p);
+  return PolyGeom::fit_jamming(phi, e, d, z, p, g);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -212,14 +219,19 @@ void FixJam::write_history() const
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.csv", file);
   out << "stage,step,phi,energy,depth,Z,Z_vertex_face,Z_edge_edge,Z_edge_face,Z_face_face,Z_other,Z_no_rattlers,"
          "rattlers,pressure,"
-         "iterations,evaluations,residual,residual_floor,stop,equilibrium,undone\n";
-  for (const auto &r : history)
+         "iterations,evaluations,residual,residual_floor,stop,equilibrium,undone"
+      << (modulus ? ",G\n" : "\n");
+  for (const auto &r : history) {
     out << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},"
                        "{:.17g},{},{},"
-                       "{:.6g},{:.6g},{},{},{}\n",
+                       "{:.6g},{:.6g},{},{},{}",
                        STAGE_NAMES[r.stage], r.step, r.phi, r.energy, r.depth, r.z[0], r.z[1], r.z[2], r.z[3],
                        r.z[4], r.z[5], r.z_backbone, (long) r.rattlers, r.pressure, (long) r.iterations, (long) r.evaluations, r.residual,
                        r.residual_floor, r.stop_name(), in_equilibrium(r) ? 1 : 0, r.undone ? 1 : 0);
+    // an empty G: the state was not probed (consolidation, undone, or not in equilibrium)
+    if (modulus) out << (r.shear_modulus != 0.0 ? fmt::format(",{:.17g}", r.shear_modulus) : std::string(","));
+    out << "\n";
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -252,6 +264,9 @@ void FixJam::write_results() const
                  logged(f.contacts, f.z_j, f.z_j_ci95, "{:.3f} +- {:.3f}"),
                  logged(fb.contacts, fb.z_j, fb.z_j_ci95, "{:.3f} +- {:.3f}"),
                  logged(f.pressure, f.p_exponent, f.p_exponent_ci95, "{:.3f} +- {:.3f}"));
+  if (modulus)
+    utils::logmesg(lmp, "jam results: shear-modulus exponent = {}\n",
+                   logged(f.modulus, f.g_exponent, f.g_exponent_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
   auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
@@ -269,13 +284,14 @@ void FixJam::write_results() const
   out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.z_j, f.z_j_ci95));
   out << fmt::format("  \"Z_J_no_rattlers\": {},\n", fitted(fb.contacts, fb.z_j, fb.z_j_ci95));
   out << fmt::format("  \"p_exponent\": {},\n", fitted(f.pressure, f.p_exponent, f.p_exponent_ci95));
+  out << fmt::format("  \"G_exponent\": {},\n", fitted(f.modulus, f.g_exponent, f.g_exponent_ci95));
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
                      "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "
-                     "\"backoff\": {}, \"backoffs\": {}, \"reconsolidations\": {}}},\n",
+                     "\"backoff\": {}, \"backoffs\": {}, \"reconsolidations\": {}, \"modulus\": {}}},\n",
                      par.target, par.strain, par.gamma, par.exponent, par.floor, etol(PolyGeom::JamStage::CONSOLIDATE),
                      etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs(),
-                     protocol.reconsolidations());
+                     protocol.reconsolidations(), modulus ? "true" : "false");
   out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
 }
 

@@ -38,6 +38,7 @@ struct JamRecord {
   double residual_floor;             // the least residual double precision allows there (0: unknown)
   int stop;                          // why the relaxation ended: a Min::MAXITER ... value
   bool undone;                       // the expansion step to this state was undone (E fell too far)
+  double shear_modulus;              // G from small simple shears (keyword modulus; 0: not measured)
   const char *stop_name() const;
 };
 
@@ -58,6 +59,7 @@ class FixJam : public Fix {
   int restart_every;         // write a restart file after every N-th relaxed state (0: never)
   std::string restart_file;  // its name; a '*' becomes the protocol step
   bool strained;             // the pending strain is already in the box (a restart written mid-relaxation)
+  bool modulus;              // measure G of every expansion state in equilibrium (keyword modulus)
 
   void write_history() const;
   std::string restart_name() const;

@@ -26,9 +26,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using PolyGeom::JamStage;
+
+static constexpr std::size_t SAVED_DOUBLES = 9;    // per particle in save_particles()
 
 /* ----------------------------------------------------------------------
    jam fix-ID [steps N]: run the protocol of fix-ID to its end, or for at
@@ -58,6 +61,10 @@ void Jam::command(int narg, char **arg)
     error->all(FLERR, "jam: fix {} ftol is a residual relative to the mean contact force, which only "
                "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
                update->minimize_style);
+  if (fix->modulus && !relative_ftol)
+    error->all(FLERR, "jam: fix {} modulus yes relaxes the sheared states to the relative residual, which only "
+               "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
+               update->minimize_style);
 
   prefix = std::string("jam_") + fix->id + "_";
   add_helpers();
@@ -82,6 +89,8 @@ void Jam::command(int narg, char **arg)
     const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;
     record.stage = (int) (expansion_branch ? JamStage::EXPAND : JamStage::CONSOLIDATE);
     record.step = fix->protocol.steps();
+    if (fix->modulus && expansion_branch && !record.undone && fix->in_equilibrium(record))
+      record.shear_modulus = shear_modulus();
     fix->history.push_back(record);
     fix->write_history();
     if (fix->restart_every > 0 && record.step % fix->restart_every == 0) write_restart_file();
@@ -169,6 +178,100 @@ void Jam::relax(double halt_energy, double etol)
   input->one(fmt::format("unfix {}halt", prefix));
 }
 
+/* ----------------------------------------------------------------------
+   one force evaluation with the given helper computes tallied. The
+   minimization just before initialised the same styles and printed their
+   warnings; the only new one run 0 would print, "no fixes with time
+   integration", means nothing for a zero-step evaluation, so warnings are
+   held back for it.
+------------------------------------------------------------------------- */
+
+void Jam::evaluate(std::initializer_list<const char *> tallied)
+{
+  for (const char *name : tallied) helper(name)->addstep(update->ntimestep);
+  const int maxwarn = error->get_maxwarn(), numwarn = error->get_numwarn();
+  error->set_maxwarn(-1);
+  input->one("run 0 post no");
+  error->set_maxwarn(maxwarn);
+  error->set_numwarn(numwarn);
+}
+
+/* ----------------------------------------------------------------------
+   G of the relaxed state: simple shears xy, xz, yz by +-SHEAR_STRAIN
+   (centroids mapped affinely, orientations kept), each relaxed at its
+   fixed box; G_ab = -(p_ab(+) - p_ab(-)) / (2 strain), G their mean. The
+   virial is the strain derivative of the energy and the relaxed state
+   has no force, so this is the relaxed energy's second derivative over V
+   (doc/stability/in.shear does the same from a restart file). The state
+   is put back exactly (box, coordinates, image flags, orientations), so
+   the protocol goes on as it would without the probes.
+------------------------------------------------------------------------- */
+
+double Jam::shear_modulus()
+{
+  static constexpr double SHEAR_STRAIN = 1.0e-6;
+  static const char *const COMPONENTS[] = {"xy", "xz", "yz"};
+  const std::vector<double> saved = save_particles();
+  input->one("change_box all triclinic");
+  double sum = 0.0;
+  for (int c = 0; c < 3; c++) {
+    double difference = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      const double length = c == 0 ? domain->yprd : domain->zprd;
+      input->one(fmt::format("change_box all {} final {:.17g} remap", COMPONENTS[c], sign * SHEAR_STRAIN * length));
+      input->one(fmt::format("minimize 0 {:.17g} {} {}", fix->relative_ftol(), fix->maxiter, fix->maxeval));
+      evaluate({"press"});
+      Compute *press = helper("press");
+      press->compute_vector();
+      difference += sign * press->vector[3 + c];    // pxy, pxz, pyz
+      input->one(fmt::format("change_box all {} final 0 remap", COMPONENTS[c]));
+      restore_particles(saved);
+    }
+    sum += -difference / (2.0 * SHEAR_STRAIN);
+  }
+  input->one("change_box all ortho");
+  return sum / 3.0;
+}
+
+/* ----------------------------------------------------------------------
+   tag, x, image and quaternion of every particle, on every rank (the
+   probes' relaxations may move particles to other ranks)
+------------------------------------------------------------------------- */
+
+std::vector<double> Jam::save_particles()
+{
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; i++) {
+    mine.insert(mine.end(), {(double) atom->tag[i], atom->x[i][0], atom->x[i][1], atom->x[i][2],
+                             (double) atom->image[i], atom->quat[i][0], atom->quat[i][1], atom->quat[i][2],
+                             atom->quat[i][3]});
+  }
+  int count = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all((size_t) offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   the saved values of this rank's particles; the next command that sets
+   up a run (or change_box) moves particles to the ranks that own them
+------------------------------------------------------------------------- */
+
+void Jam::restore_particles(const std::vector<double> &saved)
+{
+  std::unordered_map<tagint, std::size_t> where;
+  for (std::size_t k = 0; k < saved.size(); k += SAVED_DOUBLES) where[(tagint) saved[k]] = k;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *s = &saved[where.at(atom->tag[i])];
+    for (int d = 0; d < 3; d++) atom->x[i][d] = s[1 + d];
+    atom->image[i] = (imageint) s[4];
+    for (int d = 0; d < 4; d++) atom->quat[i][d] = s[5 + d];
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 Compute *Jam::helper(const std::string &name)
@@ -184,11 +287,7 @@ double Jam::scalar_of(const std::string &id)
 }
 
 /* ----------------------------------------------------------------------
-   one force evaluation with energy and virial tallied, then the state.
-   The minimization just before initialised the same styles and printed
-   their warnings; the only new one run 0 would print, "no fixes with time
-   integration", means nothing for a zero-step evaluation, so warnings are
-   held back for it.
+   one force evaluation with energy and virial tallied, then the state
 ------------------------------------------------------------------------- */
 
 JamRecord Jam::measure()
@@ -201,12 +300,7 @@ JamRecord Jam::measure()
   const auto *ours = dynamic_cast<const MinPolyhedron *>(min);
   r.residual_floor = ours ? ours->residual_floor() : 0.0;
 
-  for (const char *name : {"pe", "press"}) helper(name)->addstep(update->ntimestep);
-  const int maxwarn = error->get_maxwarn(), numwarn = error->get_numwarn();
-  error->set_maxwarn(-1);
-  input->one("run 0 post no");
-  error->set_maxwarn(maxwarn);
-  error->set_numwarn(numwarn);
+  evaluate({"pe", "press"});
 
   r.energy = scalar_of("pe") / atom->natoms;
   r.residual = scalar_of("residual");

@@ -18,7 +18,9 @@ CommandStyle(jam,Jam);
 
 #include "command.h"
 
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -40,6 +42,10 @@ class Jam : public Command {
   void write_restart_file();
   void relax(double halt_energy, double etol);
   struct JamRecord measure();
+  void evaluate(std::initializer_list<const char *> tallied);
+  double shear_modulus();
+  std::vector<double> save_particles();
+  void restore_particles(const std::vector<double> &saved);
   class Compute *helper(const std::string &name);
   double scalar_of(const std::string &id);
 };

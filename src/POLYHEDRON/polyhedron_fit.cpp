@@ -90,7 +90,7 @@ LineFit fit_line(const std::vector<double> &x, const std::vector<double> &y)
 namespace {
 
   struct State {
-    double phi, energy, depth, z, pressure;
+    double phi, energy, depth, z, pressure, modulus;
   };
 
   // the states with d <= fraction d_0 (d_0: depth of the highest-phi state), or the `least`
@@ -137,15 +137,19 @@ namespace {
                      [](const State &s) { return std::log(s.energy); });
   }
 
-  // the pressure exponent: log p against log(phi - phi_J), over the states with p > 0
-  LineFit pressure_fit(const std::vector<State> &w, double phi_j)
+  // an exponent a of y ~ (phi - phi_J)^a: log y against log(phi - phi_J), over the states with y > 0
+  template <double State::*y> LineFit power_law_fit(const std::vector<State> &w, double phi_j)
   {
-    std::vector<State> pressed;
+    std::vector<State> positive;
     for (const State &s : w)
-      if (s.pressure > 0.0) pressed.push_back(s);
-    return fit_above(pressed, phi_j, [](double dphi) { return std::log(dphi); },
-                     [](const State &s) { return std::log(s.pressure); });
+      if (s.*y > 0.0) positive.push_back(s);
+    return fit_above(positive, phi_j, [](double dphi) { return std::log(dphi); },
+                     [](const State &s) { return std::log(s.*y); });
   }
+
+  // the pressure and the shear-modulus exponents
+  LineFit pressure_fit(const std::vector<State> &w, double phi_j) { return power_law_fit<&State::pressure>(w, phi_j); }
+  LineFit modulus_fit(const std::vector<State> &w, double phi_j) { return power_law_fit<&State::modulus>(w, phi_j); }
 
   // Z_J: Z against (phi - phi_J)^(1/2)
   LineFit contact_fit(const std::vector<State> &w, double phi_j)
@@ -170,7 +174,7 @@ namespace {
 
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
                        const std::vector<double> &depth, const std::vector<double> &z,
-                       const std::vector<double> &pressure)
+                       const std::vector<double> &pressure, const std::vector<double> &modulus)
 {
   constexpr double WINDOW = 0.25, WIDER = 0.5, NARROWER = 0.125;
   constexpr std::size_t LEAST = 4;
@@ -178,7 +182,8 @@ JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double>
   std::vector<State> states;
   for (std::size_t k = 0; k < phi.size(); ++k)
     if (depth[k] > 0.0 && energy[k] > 0.0)
-      states.push_back({phi[k], energy[k], depth[k], z[k], k < pressure.size() ? pressure[k] : 0.0});
+      states.push_back({phi[k], energy[k], depth[k], z[k], k < pressure.size() ? pressure[k] : 0.0,
+                        k < modulus.size() ? modulus[k] : 0.0});
   if (states.empty()) return fit;
   std::sort(states.begin(), states.end(), [](const State &a, const State &b) { return a.phi > b.phi; });
 
@@ -210,11 +215,16 @@ JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double>
     fit.beta_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.energy.slope_ci95, energy_fit,
                                [](const LineFit &l) { return l.slope; });
   }
+  const auto slope = [](const LineFit &l) { return l.slope; };
   fit.pressure = pressure_fit(w, fit.phi_j);
   if (fit.pressure.valid()) {
     fit.p_exponent = fit.pressure.slope;
-    fit.p_exponent_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.pressure.slope_ci95, pressure_fit,
-                                     [](const LineFit &l) { return l.slope; });
+    fit.p_exponent_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.pressure.slope_ci95, pressure_fit, slope);
+  }
+  fit.modulus = modulus_fit(w, fit.phi_j);
+  if (fit.modulus.valid()) {
+    fit.g_exponent = fit.modulus.slope;
+    fit.g_exponent_ci95 = propagated(w, fit.phi_j, fit.phi_j_ci95, fit.modulus.slope_ci95, modulus_fit, slope);
   }
   if (fit.contacts.valid()) {
     fit.z_j = fit.contacts.intercept;

@@ -16,8 +16,8 @@
      shows up there); phi_J never exceeds the lowest phi given (every
      state given has contacts and E > 0 in equilibrium, so it is jammed):
      a fit above it is set to it and marked bounded;
-   - beta, Z_J and the pressure exponent a of p ~ (phi - phi_J)^a: fits
-     with that phi_J; their intervals add (in
+   - beta, Z_J, the pressure exponent a of p ~ (phi - phi_J)^a and the
+     shear-modulus exponent b of G ~ (phi - phi_J)^b: fits with that phi_J; their intervals add (in
      quadrature) the change of the estimate when phi_J moves by its own
      interval.
 ------------------------------------------------------------------------- */
@@ -47,20 +47,21 @@ struct JammingFit {
   LineFit energy;       // log E = log c + beta log(phi - phi_J): slope is beta
   LineFit contacts;     // Z = Z_J + a (phi - phi_J)^(1/2): intercept is Z_J
   LineFit pressure;     // log p = log c + a log(phi - phi_J): slope is the pressure exponent
+  LineFit modulus;      // log G = log c + b log(phi - phi_J): slope is the shear-modulus exponent
   // the estimates and their total 95% half-widths (see the header)
   double phi_j = 0.0, phi_j_ci95 = 0.0, beta = 0.0, beta_ci95 = 0.0, z_j = 0.0, z_j_ci95 = 0.0;
-  double p_exponent = 0.0, p_exponent_ci95 = 0.0;
+  double p_exponent = 0.0, p_exponent_ci95 = 0.0, g_exponent = 0.0, g_exponent_ci95 = 0.0;
   double window_spread = 0.0;       // largest change of phi_J under the other window thresholds
   double phi_low = 0.0, phi_high = 0.0;    // phi range of the window
   bool bounded = false;             // phi_J was above the lowest phi given and was set to it
 };
 
 // Fits over the equilibrium states of an expansion (phi, mean energy per particle, mean contact
-// depth, contact number, pressure: none given, no pressure fit); states without contacts or energy
-// are left out, and from the pressure fit those without positive pressure.
+// depth, contact number, pressure and shear modulus: none given, no such fit); states without
+// contacts or energy are left out, and from the pressure (modulus) fit those without positive p (G).
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
                        const std::vector<double> &depth, const std::vector<double> &z,
-                       const std::vector<double> &pressure = {});
+                       const std::vector<double> &pressure = {}, const std::vector<double> &modulus = {});
 
 }    // namespace PolyGeom
 

@@ -87,6 +87,33 @@ TEST(PolyhedronFit, SyntheticPressuresGiveTheirExponent)
   EXPECT_EQ(fit.pressure.points, 3);    // the window's 4 states but the one at p = 0
   EXPECT_NEAR(fit.p_exponent, 5.0, 1e-9);
   EXPECT_NEAR(std::exp(fit.pressure.intercept), 0.7, 1e-9);
+  EXPECT_FALSE(fit.modulus.valid());    // no moduli given
+}
+
+TEST(PolyhedronFit, SyntheticShearModuliGiveTheirExponentApartFromThePressure)
+{
+  // G = 0.2 (phi - 0.62)^4, p = 0.7 (phi - 0.62)^5; a state whose G was not measured (0) is left
+  // out of the G fit only; with one more left out (G < 0: an unstable direction) 2 states remain,
+  // and a line through 2 states has no interval: no fit
+  std::vector<double> phi, e, d, z, p, g;
+  for (int k = 1; k <= 12; ++k) {
+    const double depth = 1e-3 * k;
+    phi.push_back(0.62 + 2.0 * depth);
+    d.push_back(depth);
+    e.push_back(3.0 * std::pow(phi.back() - 0.62, 6.0));
+    z.push_back(8.6);
+    p.push_back(0.7 * std::pow(phi.back() - 0.62, 5.0));
+    g.push_back(k == 1 ? 0.0 : 0.2 * std::pow(phi.back() - 0.62, 4.0));
+  }
+  const JammingFit fit = fit_jamming(phi, e, d, z, p, g);
+  ASSERT_TRUE(fit.modulus.valid());
+  EXPECT_EQ(fit.pressure.points, 4);
+  EXPECT_EQ(fit.modulus.points, 3);
+  EXPECT_NEAR(fit.g_exponent, 4.0, 1e-9);
+  EXPECT_NEAR(std::exp(fit.modulus.intercept), 0.2, 1e-9);
+  EXPECT_NEAR(fit.p_exponent, 5.0, 1e-9);
+  g[1] = -1e-9;
+  EXPECT_FALSE(fit_jamming(phi, e, d, z, p, g).modulus.valid());
 }
 
 namespace {

@@ -4,6 +4,8 @@
 
 #include "fix_jam.h"
 #include "domain.h"
+#include "input.h"
+#include "variable.h"
 #include "modify.h"
 #include "update.h"
 
@@ -166,6 +168,11 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   EXPECT_THAT(error_of("fix p half jam"), HasSubstr("its group must be all, not half"));
   EXPECT_THAT(error_of("fix p all jam restart 5"), HasSubstr("restart needs N and a file name"));
   EXPECT_THAT(error_of("fix p all jam restart 0 jam.restart"), HasSubstr("restart N must be a positive integer"));
+  EXPECT_THAT(error_of("fix p all jam modulus maybe"), HasSubstr("maybe"));
+  command("fix sheared all jam modulus yes");
+  command("min_style cg");
+  EXPECT_THAT(error_of("jam sheared"), HasSubstr("modulus yes relaxes the sheared states to the relative residual"));
+  command("unfix sheared");
   command("fix protocol all jam");
   command("pair_style none");
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));
@@ -215,4 +222,79 @@ TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
   EXPECT_THAT(text.str(), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null"));
   EXPECT_THAT(logged.str(), HasSubstr("phi_J = undefined ("));
   EXPECT_THAT(logged.str(), ::testing::Not(HasSubstr("+- 0.000000")));
+}
+
+TEST_F(FixJamTest, ShearProbesMeasureGOfEachFittedStateAndLeaveTheProtocolAlone)
+{
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file plain");
+  command("jam protocol");
+  const std::vector<LAMMPS_NS::JamRecord> plain = jam_fix()->history;
+  command("clear");
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file probed modulus yes "
+          "restart 1 probed.*.restart");
+  command("jam protocol");
+  const std::vector<LAMMPS_NS::JamRecord> probed = jam_fix()->history;
+  ASSERT_EQ(probed.size(), plain.size());
+  int measured = 0, first = -1;
+  for (std::size_t k = 0; k < plain.size(); k++) {
+    // the state is put back after the probes, but the probes' relaxations sort the atoms anew, and
+    // sums in another order change the last digits: the same path, with energies that differ by
+    // rounding where they are near the floor (up to 0.3% below E = 1e-10, here 1e-15 at most above)
+    EXPECT_NEAR(probed[k].phi, plain[k].phi, 1e-9 * plain[k].phi) << "state " << k;
+    if (plain[k].energy > 1e-10) EXPECT_NEAR(probed[k].energy, plain[k].energy, 1e-9 * plain[k].energy) << "state " << k;
+    const bool probe = probed[k].stage == (int) JamStage::EXPAND && !probed[k].undone &&
+        jam_fix()->in_equilibrium(probed[k]);
+    EXPECT_EQ(probed[k].shear_modulus != 0.0, probe) << "state " << k;
+    if (probe && probed[k].shear_modulus > 0.0 && first < 0) first = (int) k;
+    measured += probe ? 1 : 0;
+  }
+  EXPECT_GT(measured, 3);
+  EXPECT_TRUE(jam_fix()->fit().modulus.valid());
+  ASSERT_GE(first, 0);
+
+  // the same state sheared by hand (doc/stability/in.shear's commands) gives the same G
+  const double g = probed[first].shear_modulus;
+  double sum = 0.0;
+  for (const auto &[component, pressure] : {std::pair{"xy", 4}, {"xz", 5}, {"yz", 6}}) {
+    double difference = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      command("clear");
+      command(fmt::format("read_restart probed.{}.restart", probed[first].step));
+      command("min_style polyhedron/newton");
+      command("compute p all pressure NULL virial");
+      command(fmt::format("variable pc equal c_p[{}]", pressure));
+      command("change_box all triclinic");
+      const double length = std::string(component) == "xy" ? lmp->domain->yprd : lmp->domain->zprd;
+      command(fmt::format("change_box all {} final {:.17g} remap", component, sign * 1e-6 * length));
+      command("minimize 0 1e-10 1000000 10000000");    // fix jam's default ftol
+      command("run 0 post no");
+      difference += sign * lmp->input->variable->compute_equal("v_pc");
+    }
+    sum += -difference / 2e-6;
+  }
+  EXPECT_NEAR(sum / 3.0, g, 1e-3 * std::fabs(g));
+}
+
+TEST_F(FixJamTest, ARestartFileOfTheFormerFormatStillResumes)
+{
+  // bench/scale/tetra_400 keeps a format -2 restart (no modulus parameter, overshoot energy or G)
+  // of the N = 400 run, to be resumed; its history must come back whole
+  const std::string dir = std::string(POLYHEDRON_POTENTIALS_DIR) + "/../bench/scale/tetra_400/";
+  command("read_restart " + dir + "jam_tetra_400.restart");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.3 floor 1e-11 file former");
+  std::ifstream csv(dir + "jam_tetra_400.csv");
+  std::string line, last;
+  int rows = -1;    // less the header
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  const auto &history = jam_fix()->history;
+  ASSERT_EQ((int) history.size(), rows);
+  const double phi = std::stod(last.substr(last.find(',', last.find(',') + 1) + 1));
+  EXPECT_DOUBLE_EQ(history.back().phi, phi);
+  EXPECT_EQ(history.back().shear_modulus, 0.0);
+  EXPECT_EQ(jam_fix()->protocol.stage(), JamStage::EXPAND);
 }
