@@ -14,7 +14,7 @@ MARKERS = {"disordered": "o", "partially ordered": "s", "ordered": "*", "unfitte
 
 def draw(records, rows, psi, out):
     figures = []
-    for function in (target_energy, spectrum, energy_scaling, system_size, radial, contacts, sphericity):
+    for function in (target_energy, spectrum, energy_scaling, system_size, radial, anisotropic, contacts, sphericity):
         made = function(records, rows, psi)
         if made is None:
             continue
@@ -89,10 +89,13 @@ def energy_scaling(records, rows, psi):
                          ms=3, color=COLOURS[r["shape"]], label=f"{r['shape']} ({r['phase']})")
         ax = axes[1] if r["phase"] == "disordered" else axes[2]
         d, e = excess(r, "energy")
-        ax.loglog(d[d > 0], e[d > 0], MARKERS[r["phase"]] + "-", ms=3, lw=0.5, color=COLOURS[r["shape"]])
+        keep = d > 1e-6    # a bounded fit puts its lowest state at phi_J itself
+        ax.loglog(d[keep], e[keep], MARKERS[r["phase"]] + "-", ms=3, lw=0.5, color=COLOURS[r["shape"]])
     for ax, slope in ((axes[1], 6), (axes[2], 2)):
-        x = np.array([1e-3, 3e-2])
-        ax.loglog(x, 1e-4 * (x / 3e-2) ** slope, "k--", lw=1, label=f"slope {slope}")
+        xy = np.concatenate([line.get_xydata() for line in ax.get_lines()]) if ax.get_lines() else np.ones((1, 2))
+        x0, y0 = np.exp(np.median(np.log(xy), axis=0))
+        x = x0 * np.array([0.3, 3.0])
+        ax.loglog(x, y0 * (x / x0) ** slope, "k--", lw=1, label=f"slope {slope}")
         ax.set(xlabel=r"$\phi - \phi_J$", ylabel="E / N")
         ax.legend(fontsize=7)
     axes[0].set(yscale="log", xlabel=r"$\phi$", ylabel="E / N")
@@ -134,14 +137,40 @@ def radial(records, rows, psi):
         runs = [r["structure"] for r in mine if r["shape"] == shape]
         if not runs:
             continue
-        x = np.array(runs[0]["r_over_R_min"], float)
+        # each start has its own R_min: onto a common grid of r / R_min before averaging
+        reach = min(max(s["r_over_R_min"]) for s in runs)
+        x = np.linspace(0.0, reach, 60)
         for ax, key in zip(axes, ("g", "F")):
-            y = np.nanmean(np.array([[np.nan if v is None else v for v in s[key]] for s in runs], float), axis=0)
-            ax.plot(x, y, "-", color=COLOURS[shape], label=f"{shape} ({len(runs)})")
+            curves = []
+            for s in runs:
+                r = np.array(s["r_over_R_min"], float)
+                y = np.array([np.nan if v is None else v for v in s[key]], float)
+                known = np.isfinite(y)
+                curves.append(np.interp(x, r[known], y[known], left=np.nan, right=np.nan))
+            curves = np.array(curves)
+            counts = np.isfinite(curves).sum(axis=0)    # F(r) is undefined below R_min
+            mean = np.where(counts > 0, np.nansum(curves, axis=0) / np.maximum(counts, 1), np.nan)
+            ax.plot(x, mean, "-", color=COLOURS[shape], label=f"{shape} ({len(runs)})")
     axes[0].set(xlabel=r"$r / R_{min}$", ylabel="g(r)")
     axes[1].set(xlabel=r"$r / R_{min}$", ylabel="F(r)")
     axes[0].legend(fontsize=7)
     return fig, "fig9_11_rdf_faceface.png", f"Figs. 9 and 11: radial distribution g(r) (ideal-gas normalized) and face-face correlation F(r) at N = {largest}, r in units of the closest centre distance R_min, mean over starts."
+
+
+def anisotropic(records, rows, psi):
+    """Fig. 10: cube pair correlations along and across the director, largest N, each start."""
+    largest = max(r["N"] for r in records)
+    mine = [r for r in records if r["N"] == largest and r["shape"] == "cube" and "longitudinal" in r["structure"]]
+    if largest < 100 or not mine:
+        return None
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for k, r in enumerate(mine):
+        x = r["structure"]["r_over_R_min"]
+        ax.plot(x, r["structure"]["longitudinal"], "-", color=f"C{k}", label=f"start {r['start']} longitudinal (S = {r['structure']['S']:.3f})")
+        ax.plot(x, r["structure"]["transverse"], "--", color=f"C{k}", label=f"start {r['start']} transverse")
+    ax.set(xlabel=r"$r / R_{min}$", ylabel="pair count / its mean")
+    ax.legend(fontsize=6)
+    return fig, "fig10_cube_anisotropic.png", f"Fig. 10: {largest} cubes, pair separations projected on the nematic director (longitudinal) and on the plane normal to it (transverse), each divided by its mean over the bins."
 
 
 def contacts(records, rows, psi):

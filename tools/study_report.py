@@ -140,13 +140,25 @@ def phase_record(shape, n, target, label, members):
     phi, phi_ci = mean_interval([r["jam"]["phi_J"]["value"] for r in members if r["jam"]["phi_J"]["value"] is not None])
     z, z_ci = mean_interval([r["jam"]["Z_J"]["value"] for r in members if r["jam"]["Z_J"]["value"] is not None])
     betas = np.array([r["jam"]["beta"]["value"] for r in members if r["jam"]["beta"]["value"] is not None])
+    exponents = {key: [r["jam"][key]["value"] for r in members if r["jam"].get(key, {}).get("value") is not None]
+                 for key in ("p_exponent", "G_exponent")}
     return {"shape": shape, "N": n, "E_t": target, "phase": phase_name(shape, label), "starts": len(members),
             "phi_J_mean": phi, "phi_J_ci95": phi_ci,
             "beta_mean": float(betas.mean()) if len(betas) else None,
             "beta_maxdev": float(np.abs(betas - betas.mean()).max()) if len(betas) else None,
             "Z_J_mean": z, "Z_J_ci95": z_ci,
+            "p_exponent_mean": mean_or_none(exponents["p_exponent"]), "p_exponent_maxdev": max_deviation(exponents["p_exponent"]),
+            "G_exponent_mean": mean_or_none(exponents["G_exponent"]), "G_exponent_maxdev": max_deviation(exponents["G_exponent"]),
             "S_mean": float(np.mean([r["structure"]["S"] for r in members])),
             "wall_s_mean": float(np.mean([r["wall_s"] for r in members]))}
+
+
+def mean_or_none(values):
+    return float(np.mean(values)) if len(values) else None
+
+
+def max_deviation(values):
+    return float(np.max(np.abs(np.asarray(values) - np.mean(values)))) if len(values) else None
 
 
 def report(out, poly):
@@ -188,9 +200,11 @@ def results_page(records, rows, psi, figures):
                     pm(r["phi_J_mean"], r["phi_J_ci95"], 4), paper_phi(r), pm(r["Z_J_mean"], r["Z_J_ci95"], 2),
                     fmt(r["S_mean"], 4), fmt(r["S_random_mean"], 3)]
                    for r in n25 if r["phase"] != "all"]),
-            "Table II: beta at N = 25, E_t = 3.2e-5 (mean and largest deviation from it)\n",
-            table(["shape", "phase", "starts", "beta", "paper beta"],
-                  [[r["shape"], r["phase"], r["starts"], pm(r["beta_mean"], r["beta_maxdev"], 2), paper_beta(r)]
+            "Table II: beta at N = 25, E_t = 3.2e-5 (mean and largest deviation from it), with the pressure "
+            "and shear-modulus exponents (not in the paper) the same way\n",
+            table(["shape", "phase", "starts", "beta", "paper beta", "p exponent", "G exponent"],
+                  [[r["shape"], r["phase"], r["starts"], pm(r["beta_mean"], r["beta_maxdev"], 2), paper_beta(r),
+                    pm(r["p_exponent_mean"], r["p_exponent_maxdev"], 2), pm(r["G_exponent_mean"], r["G_exponent_maxdev"], 2)]
                    for r in n25 if r["phase"] not in ("all", "unfitted")]),
             "Ordering frequency (ordered starts among fitted ones; exact binomial 95% interval)\n",
             table(["shape", "N", "E_t", "ordered / fitted", "partially ordered", "frequency", "95% interval", "paper"],

@@ -87,10 +87,10 @@ PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 }
 
 /* ----------------------------------------------------------------------
-   overlap of atoms i and j from the kernel; its internal consistency
-   checks become an error naming the pair instead of a crash (per rank: a
-   collective check would cost a reduction per force evaluation, and no
-   input of the hull fuzz reaches it)
+   overlap of atoms i and j from the kernel; a pair its internal
+   consistency checks reject is skipped and remembered, and the loop that
+   asked raises it on every rank (raise_kernel_failure), so that the
+   message reaches log.lammps whichever rank owns the pair
 ------------------------------------------------------------------------- */
 
 bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov,
@@ -99,9 +99,22 @@ bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, 
   try {
     return calculator.compute(avec->shape(atom->type[i]), pose_i, avec->shape(atom->type[j]), pose(j), ov, want);
   } catch (std::exception &e) {
-    error->one(FLERR, "Pair polyhedron/overlap: atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
+    if (kernel_failure.empty())
+      kernel_failure = fmt::format("Pair polyhedron/overlap: atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
   }
   return false;
+}
+
+/* ----------------------------------------------------------------------
+   collective: one integer reduction per loop over the pairs (about 1 us
+   on 2 ranks of one node against 0.25 ms for a 25-particle evaluation)
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::raise_kernel_failure()
+{
+  const std::string failure = kernel_failure;
+  kernel_failure.clear();
+  raise_first_error(error, world, failure, FLERR);
 }
 
 /* ----------------------------------------------------------------------
@@ -188,6 +201,7 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fi.x(), fi.y(), fi.z(), del.x(), del.y(), del.z());
     }
   }
+  raise_kernel_failure();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -545,6 +559,7 @@ void PairPolyhedronOverlap::collect_contacts(std::vector<PolyhedronContact> &con
                           ov.volume / MIN(shape_i.volume, shape_j.volume)});
     }
   }
+  raise_kernel_failure();
 }
 
 /* ---------------------------------------------------------------------- */
