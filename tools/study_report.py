@@ -241,6 +241,8 @@ def paper_beta(r):
 def paper_frequency(r):
     """Sec. IV: 60% of the dodecahedra crystallized, 50% of the cubes layered, the other N = 25
     spectra unimodal, no ordering at N = 100 and 400."""
+    if r["N"] == 25 and r["E_t"] != 3.2e-5:
+        return "--"    # the paper's spectra are at E_t = 3.2e-5
     return f"{PAPER_ORDERED_FREQUENCY.get(r['shape'], 0.0) if r['N'] == 25 else 0.0:.2f}"
 
 
