@@ -6,8 +6,9 @@ tables, figures and summary.json of doc/study from the recorded raw results.
 usage: tools/study.py run MODE [--out DIR] [--jobs J] [--ranks R]
        tools/study.py report [--out DIR]
   MODE   quick (2 starts of tetrahedra and cubes, N = 25: the ctest), paper (11 starts x 5 solids
-         at N = 25, target energies 1e-6 and 3.2e-8 for Fig. 3, 3 starts x 5 solids at N = 100) or
-         full (paper and one start x 5 solids at N = 400)
+         at N = 25, target energies 1e-6 and 3.2e-8 for Fig. 3, 3 starts x 5 solids at N = 100, 11
+         starts of a truncated tetrahedron and of a 1 x 1 x 2 cuboid at N = 25) or full (paper and
+         one start x 5 solids at N = 400)
   DIR    default doc/study: raw/ gets one NAME.json (settings, seeds, LAMMPS version, wall time,
          fix jam's fits, structure) and NAME.csv (fix jam's states) per finished start, work/ the
          LAMMPS files of running ones (a killed start resumes from its newest restart file);
@@ -29,14 +30,14 @@ import study_report  # noqa: E402
 import structure  # noqa: E402
 
 SHAPES = ["tetrahedron", "octahedron", "dodecahedron", "icosahedron", "cube"]    # Table I's order
-POLY = os.path.join(REPO, "potentials", "platonic.poly")
+BEYOND = ["truncated_tetrahedron", "cuboid"]    # potentials/beyond.poly
 LMP = os.path.join(REPO, "build", "lmp")
 INPUT = os.path.join(REPO, "tools", "study", "in.study")
 
 
-def start(shape, n, target, k):
+def start(shape, n, target, k, library="platonic.poly"):
     """One random start; seeds depend on k only, so start k of N = 25 and of N = 100 differ in N alone."""
-    return {"shape": shape, "N": n, "E_t": target, "start": k,
+    return {"shape": shape, "library": library, "N": n, "E_t": target, "start": k,
             "seed_position": 100 + k, "seed_orientation": 200 + k,
             "name": f"{shape}_N{n}_Et{target:.1e}_s{k}"}
 
@@ -47,9 +48,10 @@ GROUPS = {
     "target": [start(s, 25, t, 1) for s in SHAPES for t in (1e-6, 3.2e-8)],
     "size100": [start(s, 100, 3.2e-5, k) for s in SHAPES for k in (1, 2, 3)],
     "size400": [start(s, 400, 3.2e-5, 1) for s in SHAPES],
+    "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
 }
-MODES = {"quick": ["quick"], "paper": ["ensemble25", "target", "size100"],
-         "full": ["ensemble25", "target", "size100", "size400"]}
+MODES = {"quick": ["quick"], "paper": ["ensemble25", "target", "size100", "beyond"],
+         "full": ["ensemble25", "target", "size100", "beyond", "size400"]}
 
 
 def starts_of(mode):
@@ -63,7 +65,7 @@ def starts_of(mode):
 
 
 def lammps_command(s, ranks):
-    variables = {"shape": s["shape"], "N": s["N"], "target": s["E_t"], "name": s["name"], "poly": POLY,
+    variables = {"shape": s["shape"], "N": s["N"], "target": s["E_t"], "name": s["name"], "poly": library(s),
                  "seed_position": s["seed_position"], "seed_orientation": s["seed_orientation"]}
     cmd = ["mpirun", "-np", str(ranks), LMP, "-in", INPUT, "-screen", "none", "-log", "log.lammps"]
     for key, value in variables.items():
@@ -77,11 +79,15 @@ def lammps_version(log):
     return match.group(1) if match else "unknown"
 
 
-def structure_of(dump, shape):
+def library(s):
+    return os.path.join(REPO, "potentials", s.get("library", "platonic.poly"))
+
+
+def structure_of(dump, shape, poly):
     """App. E nematic order of the final state with the face normals as axes (a cube's 3, a
     dodecahedron's 6, a tetrahedron's 4 directions); g(r), F(r) and the correlations along and
     across the director in units of R_min (Figs. 9-11)."""
-    vertices, faces = structure.read_shape(POLY, shape)
+    vertices, faces = structure.read_shape(poly, shape)
     x, q, box = structure.read_last_snapshot(dump)
     normals = structure.face_normals(vertices, faces)
     rot = structure.rotation_matrices(q)
@@ -117,7 +123,7 @@ def record(s, work, raw, wall, ranks):
         jam = json.load(f)
     result = dict(s, ranks=ranks, wall_s=round(wall, 2), lammps=lammps_version(os.path.join(work, "log.lammps")),
                   input="tools/study/in.study", jam=jam,
-                  structure=structure_of(os.path.join(work, f"dump.jam_{name}"), s["shape"]))
+                  structure=structure_of(os.path.join(work, f"dump.jam_{name}"), s["shape"], library(s)))
     path = os.path.join(raw, f"{name}.json")
     with open(path + ".tmp", "w") as f:
         json.dump(result, f, indent=1)
@@ -171,7 +177,7 @@ def main():
     a = p.parse_args()
     if a.command == "run":
         sys.exit(run(a.mode, a.out, a.jobs, a.ranks))
-    study_report.report(a.out, POLY)
+    study_report.report(a.out, library)
 
 
 if __name__ == "__main__":

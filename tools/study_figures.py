@@ -8,7 +8,8 @@ import numpy as np  # noqa: E402
 
 import study_report as sr  # noqa: E402
 
-COLOURS = {"tetrahedron": "C0", "octahedron": "C1", "dodecahedron": "C2", "icosahedron": "C3", "cube": "C4"}
+COLOURS = {"tetrahedron": "C0", "octahedron": "C1", "dodecahedron": "C2", "icosahedron": "C3", "cube": "C4",
+           "truncated_tetrahedron": "C5", "cuboid": "C6"}
 MARKERS = {"disordered": "o", "partially ordered": "s", "ordered": "*", "unfitted": "x"}
 
 
@@ -59,13 +60,14 @@ def spectrum(records, rows, psi):
     if not mine:
         return None
     fig, ax = plt.subplots(figsize=(6, 3.6))
-    for y, shape in enumerate(sr.SHAPES):
+    shapes = [s for s in sr.SHAPES if any(r["shape"] == s for r in mine)]
+    for y, shape in enumerate(shapes):
         for r in (r for r in mine if r["shape"] == shape and r["jam"]["phi_J"]["value"] is not None):
             ax.plot(r["jam"]["phi_J"]["value"], y, MARKERS[r["phase"]], color=COLOURS[shape], ms=8, alpha=0.7)
         for (s, label), (phi, _) in sr.PAPER_PHI_J.items():
             if s == shape:
                 ax.plot([phi, phi], [y - 0.35, y + 0.35], "k-", lw=1)
-    ax.set_yticks(range(len(sr.SHAPES)), sr.SHAPES)
+    ax.set_yticks(range(len(shapes)), shapes)
     ax.set_xlabel(r"$\phi_J$")
     for label, marker in MARKERS.items():
         ax.plot([], [], marker, color="grey", label=label)

@@ -34,7 +34,7 @@ PAPER_BETA = {("tetrahedron", "disordered"): (6.34, 0.92), ("dodecahedron", "dis
               ("cube", "disordered"): (5.49, 0.91), ("cube", "partially ordered"): (4.61, 0.29),
               ("dodecahedron", "ordered"): (2.22, 0.22), ("cube", "ordered"): (1.99, 0.14)}
 PAPER_ORDERED_FREQUENCY = {"dodecahedron": 0.6, "cube": 0.5}    # Sec. IV A: crystal / layered
-SHAPES = ["tetrahedron", "octahedron", "dodecahedron", "icosahedron", "cube"]
+SHAPES = ["tetrahedron", "octahedron", "dodecahedron", "icosahedron", "cube", "truncated_tetrahedron", "cuboid"]
 
 
 def value(fit, digits=4):
@@ -161,14 +161,16 @@ def max_deviation(values):
     return float(np.max(np.abs(np.asarray(values) - np.mean(values)))) if len(values) else None
 
 
-def report(out, poly):
+def report(out, library):
+    """library(record): the shape library of a start's shape."""
     records = load(out)
     if not records:
         raise SystemExit(f"no raw results in {out}/raw: run 'tools/study.py run MODE' first")
     rows = summary(records)
-    psi = {s: sphericity(poly, s) for s in SHAPES}
+    libraries = {r["shape"]: library(r) for r in records}
+    psi = {shape: sphericity(path, shape) for shape, path in libraries.items()}
     for r in rows:
-        r["S_random_mean"] = random_orientation_s(poly, r["shape"], r["N"])
+        r["S_random_mean"] = random_orientation_s(libraries[r["shape"]], r["shape"], r["N"])
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(rows, f, indent=1)
     import study_figures    # matplotlib only where figures are drawn
@@ -196,7 +198,7 @@ def results_page(records, rows, psi, figures):
             f"total wall time {sum(r['wall_s'] for r in records) / 60:.1f} min of one rank each.\n",
             "Table I: phi_J at N = 25, E_t = 3.2e-5 (mean and 95% Student-t interval over the starts of a phase)\n",
             table(["shape", "phase", "starts", "psi (paper)", "phi_J", "paper phi_J", "Z_J", "S", "S random"],
-                  [[r["shape"], r["phase"], r["starts"], f"{psi[r['shape']]:.3f} ({PAPER_PSI[r['shape']]:.3f})",
+                  [[r["shape"], r["phase"], r["starts"], f"{psi[r['shape']]:.3f} ({fmt(PAPER_PSI.get(r['shape']))})",
                     pm(r["phi_J_mean"], r["phi_J_ci95"], 4), paper_phi(r), pm(r["Z_J_mean"], r["Z_J_ci95"], 2),
                     fmt(r["S_mean"], 4), fmt(r["S_random_mean"], 3)]
                    for r in n25 if r["phase"] != "all"]),
@@ -241,8 +243,8 @@ def paper_beta(r):
 def paper_frequency(r):
     """Sec. IV: 60% of the dodecahedra crystallized, 50% of the cubes layered, the other N = 25
     spectra unimodal, no ordering at N = 100 and 400."""
-    if r["N"] == 25 and r["E_t"] != 3.2e-5:
-        return "--"    # the paper's spectra are at E_t = 3.2e-5
+    if r["shape"] not in PAPER_PSI or (r["N"] == 25 and r["E_t"] != 3.2e-5):
+        return "--"    # the paper's spectra are of the Platonic solids at E_t = 3.2e-5
     return f"{PAPER_ORDERED_FREQUENCY.get(r['shape'], 0.0) if r['N'] == 25 else 0.0:.2f}"
 
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 using namespace PolyGeom;
@@ -73,6 +74,38 @@ TEST(PolyhedronShape, PlatonicSolidsMatchClosedForms)
     EXPECT_NEAR(s.sphericity, c.sphericity, 5e-4);
     for (const auto &e : s.edges) EXPECT_NEAR((s.vertices[e.vertex[0]] - s.vertices[e.vertex[1]]).norm(), a, 1e-14);
   }
+}
+
+TEST(PolyhedronShape, TheShapesBeyondThePaperMatchClosedForms)
+{
+  // potentials/beyond.poly: a truncated tetrahedron (edge a, V = 23 sqrt(2) a^3 / 12, area
+  // 7 sqrt(3) a^2, circumradius sqrt(22) a / 4) and a cuboid s x s x 2s, both of unit volume
+  std::ifstream in(std::string(POLYHEDRON_POTENTIALS_DIR) + "/beyond.poly");
+  const std::vector<ConvexShape> shapes = read_shape_library(in, "beyond.poly");
+  ASSERT_EQ(shapes.size(), 2u);
+  const double sphere_area = std::cbrt(M_PI) * std::cbrt(36.0);    // of the unit-volume sphere
+  const ConvexShape &t = shapes[0];
+  const double a = std::cbrt(12.0 / (23.0 * std::sqrt(2.0)));
+  EXPECT_EQ(t.name, "truncated_tetrahedron");
+  EXPECT_EQ((int) t.vertices.size(), 12);
+  EXPECT_EQ((int) t.faces.size(), 8);
+  EXPECT_EQ((int) t.edges.size(), 18);
+  EXPECT_NEAR(t.volume, 1.0, 1e-14);
+  EXPECT_NEAR(t.area, 7.0 * std::sqrt(3.0) * a * a, 1e-13);
+  EXPECT_NEAR(t.circumradius, std::sqrt(22.0) * a / 4.0, 1e-14);
+  EXPECT_NEAR(t.sphericity, sphere_area / t.area, 1e-13);
+  for (const auto &e : t.edges) EXPECT_NEAR((t.vertices[e.vertex[0]] - t.vertices[e.vertex[1]]).norm(), a, 1e-14);
+  const ConvexShape &c = shapes[1];
+  const double side = std::cbrt(0.5);
+  EXPECT_EQ(c.name, "cuboid");
+  EXPECT_EQ((int) c.faces.size(), 6);
+  EXPECT_NEAR(c.volume, 1.0, 1e-14);
+  EXPECT_NEAR(c.area, 10.0 * side * side, 1e-13);
+  EXPECT_NEAR(c.circumradius, std::sqrt(6.0) * side / 2.0, 1e-14);
+  int long_edges = 0;
+  for (const auto &e : c.edges)
+    long_edges += std::fabs((c.vertices[e.vertex[0]] - c.vertices[e.vertex[1]]).norm() - 2.0 * side) < 1e-14;
+  EXPECT_EQ(long_edges, 4);
 }
 
 TEST(PolyhedronShape, CentroidMovesToOriginAndPlanesAreOutward)
