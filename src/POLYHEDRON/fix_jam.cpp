@@ -108,6 +108,7 @@ static const char *const PARAMETER_NAMES[] = {"target",           "strain",     
                                               "etol_consolidate", "etol_expand", "ftol",  "maxiter", "maxeval",
                                               "backoff",          "modulus"};
 static constexpr int NPARAMETERS = sizeof(PARAMETER_NAMES) / sizeof(PARAMETER_NAMES[0]);
+static constexpr int FLOOR_PARAMETER = 3;
 
 std::vector<double> FixJam::parameter_list() const
 {
@@ -158,12 +159,20 @@ void FixJam::restart(char *buf)
   std::vector<double> stored(list, list + nparameters);
   if (format_2) stored.push_back(0.0);
   const std::vector<double> now = parameter_list();
-  for (int k = 0; k < NPARAMETERS; k++)
-    if (stored[k] != now[k])
-      error->all(FLERR,
+  for (int k = 0; k < NPARAMETERS; k++) {
+    if (stored[k] == now[k]) continue;
+    // the floor only says where the expansion ends, not how a state is reached: it may change
+    if (k == FLOOR_PARAMETER) {
+      if (comm->me == 0)
+        utils::logmesg(lmp, "Fix jam {}: resumed with floor {} (the run started with {}); the expansion "
+                       "ends once the mean energy falls below the new floor\n", id, now[k], stored[k]);
+      continue;
+    }
+    error->all(FLERR,
                  "Fix jam {}: the restart file's protocol has {} {:.17g}, this fix command {:.17g}; "
                  "resume with the parameters the run started with",
                  id, PARAMETER_NAMES[k], stored[k], now[k]);
+  }
   strained = list[nparameters] != 0.0;
   list += nparameters + 1;
   const std::size_t nstate = protocol.state().size() - (format_2 ? 1 : 0);

@@ -153,6 +153,18 @@ TEST_F(FixJamTest, ResumingWithOtherParametersIsRefusedNamingTheParameter)
   command("read_restart jam.restart");
   command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file again");
   EXPECT_EQ(jam_fix()->history.size(), 3u);
+  // the floor says only where the expansion ends: another one is taken, and said
+  start();
+  command("read_restart jam.restart");
+  command("log floor.log");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file again");
+  command("log none");
+  EXPECT_EQ(jam_fix()->history.size(), 3u);
+  EXPECT_EQ(jam_fix()->protocol.parameters().floor, 1e-10);
+  std::ifstream log("floor.log");
+  std::stringstream logged;
+  logged << log.rdbuf();
+  EXPECT_THAT(logged.str(), HasSubstr("resumed with floor 1e-10 (the run started with 1e-14)"));
 }
 
 TEST_F(FixJamTest, BadParametersAreClearErrors)
