@@ -35,11 +35,26 @@ LMP = os.path.join(REPO, "build", "lmp")
 INPUT = os.path.join(REPO, "tools", "study", "in.study")
 
 
-def start(shape, n, target, k, library="platonic.poly"):
-    """One random start; seeds depend on k only, so start k of N = 25 and of N = 100 differ in N alone."""
+def start(shape, n, target, k, library="platonic.poly", settings=None):
+    """One random start; seeds depend on k only, so start k of N = 25 and of N = 100 differ in N
+    alone. settings: in.study variables other than the defaults (the accuracy runs)."""
+    settings = settings or {}
+    suffix = "".join(f"_{key}{value}" for key, value in sorted(settings.items()))
     return {"shape": shape, "library": library, "N": n, "E_t": target, "start": k,
-            "seed_position": 100 + k, "seed_orientation": 200 + k,
-            "name": f"{shape}_N{n}_Et{target:.1e}_s{k}"}
+            "seed_position": 100 + k, "seed_orientation": 200 + k, "settings": settings,
+            "name": f"{shape}_N{n}_Et{target:.1e}_s{k}{suffix}"}
+
+
+# accuracy against time (issue 13, item 5): one parameter at a time off the paper's setting, 11
+# tetrahedron starts each, without the G probes (they add time and can change the branch)
+VARIANTS = [{}, {"etol": 1e-10}, {"etol": 1e-14}, {"strain": -0.072}, {"strain": -0.018}, {"gamma": 0.6},
+            {"gamma": 0.15}, {"target": 1e-4}, {"target": 1e-6}, {"skin": 0.1}, {"skin": 1.0}]
+
+
+def accuracy_start(variant, k):
+    settings = dict((key, value) for key, value in variant.items() if key != "target")
+    settings["modulus"] = "no"
+    return start("tetrahedron", 25, variant.get("target", 3.2e-5), k, settings=settings)
 
 
 GROUPS = {
@@ -49,9 +64,10 @@ GROUPS = {
     "size100": [start(s, 100, 3.2e-5, k) for s in SHAPES for k in (1, 2, 3)],
     "size400": [start(s, 400, 3.2e-5, 1) for s in SHAPES],
     "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
+    "accuracy": [accuracy_start(v, k) for v in VARIANTS for k in range(1, 12)],
 }
-MODES = {"quick": ["quick"], "paper": ["ensemble25", "target", "size100", "beyond"],
-         "full": ["ensemble25", "target", "size100", "beyond", "size400"]}
+MODES = {"quick": ["quick"], "paper": ["ensemble25", "target", "size100", "beyond", "accuracy"],
+         "full": ["ensemble25", "target", "size100", "beyond", "accuracy", "size400"]}
 
 
 def starts_of(mode):
@@ -68,7 +84,7 @@ def lammps_command(s, ranks):
     variables = {"shape": s["shape"], "N": s["N"], "target": s["E_t"], "name": s["name"], "poly": library(s),
                  "seed_position": s["seed_position"], "seed_orientation": s["seed_orientation"]}
     cmd = ["mpirun", "-np", str(ranks), LMP, "-in", INPUT, "-screen", "none", "-log", "log.lammps"]
-    for key, value in variables.items():
+    for key, value in list(variables.items()) + list(s.get("settings", {}).items()):
         cmd += ["-var", key, str(value)]
     return cmd
 

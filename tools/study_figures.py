@@ -213,3 +213,30 @@ def sphericity(records, rows, psi):
     ax.set(xlabel=r"sphericity $\psi$", ylabel=r"$Z_J$")
     ax.legend(fontsize=7)
     return fig, "fig13_sphericity.png", "Fig. 13: Z_J of the disordered N = 25 ensembles (mean, 95% interval) against sphericity; dotted: 2 x 3 and 2 x 6 (isostatic spheres and rigid bodies)."
+
+
+def draw_accuracy(accuracy, out):
+    """Accuracy against time: the change of phi_J, beta and Z_J from each parameter's tightest value
+    against the mean wall time per start."""
+    if not accuracy:
+        return []
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    parameters = sorted({r["parameter"] for r in accuracy})
+    for ax, q in zip(axes, ("phi_J", "beta", "Z_J")):
+        for k, parameter in enumerate(parameters):
+            mine = sorted((r for r in accuracy if r["parameter"] == parameter and r[q + "_change"] is not None),
+                          key=lambda r: r["wall_s_mean"])
+            ax.errorbar([r["wall_s_mean"] for r in mine], [r[q + "_change"] for r in mine],
+                        [r[q + "_change_ci95"] for r in mine], marker="o", capsize=3, color=f"C{k}", label=parameter)
+            for r in mine:
+                ax.annotate(f"{r['value']:g}", (r["wall_s_mean"], r[q + "_change"]), fontsize=6,
+                            xytext=(3, 3), textcoords="offset points")
+        ax.axhline(0.0, color="grey", lw=0.8)
+        ax.set(xlabel="wall time per start (s, one rank)", ylabel=f"{q} change from the tightest value")
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "accuracy_time.png"), dpi=110)
+    plt.close(fig)
+    return [("accuracy_time.png", "Accuracy against time: for each parameter (colour) and value (label), the "
+             "change of the 11-start mean of phi_J, beta and Z_J from the parameter's tightest value, with the two "
+             "means' 95% intervals combined, against the mean wall time per start.")]

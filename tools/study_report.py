@@ -163,9 +163,15 @@ def max_deviation(values):
 
 def report(out, library):
     """library(record): the shape library of a start's shape."""
-    records = load(out)
-    if not records:
+    everything = load(out)
+    if not everything:
         raise SystemExit(f"no raw results in {out}/raw: run 'tools/study.py run MODE' first")
+    # starts with settings off the paper's (the accuracy runs) stay out of the tables of the paper
+    records = [r for r in everything if not r.get("settings")]
+    variants = [r for r in everything if r.get("settings")]
+    accuracy = accuracy_rows(variants)
+    with open(os.path.join(out, "accuracy.json"), "w") as f:
+        json.dump(accuracy, f, indent=1)
     rows = summary(records)
     libraries = {r["shape"]: library(r) for r in records}
     psi = {shape: sphericity(path, shape) for shape, path in libraries.items()}
@@ -174,10 +180,51 @@ def report(out, library):
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(rows, f, indent=1)
     import study_figures    # matplotlib only where figures are drawn
-    figures = study_figures.draw(records, rows, psi, out)
+    figures = study_figures.draw(records, rows, psi, out) + study_figures.draw_accuracy(accuracy, out)
     with open(os.path.join(out, "results.rst"), "w") as f:
-        f.write(results_page(records, rows, psi, figures))
-    print(f"{len(records)} starts: wrote {out}/summary.json, {out}/results.rst and {len(figures)} figures")
+        f.write(results_page(records, rows, psi, figures, accuracy))
+    print(f"{len(everything)} starts: wrote {out}/summary.json, {out}/accuracy.json, {out}/results.rst and "
+          f"{len(figures)} figures")
+
+
+# the setting of each parameter taken as the most accurate (skin changes cost only)
+TIGHTEST = {"etol": 1e-14, "strain": -0.018, "gamma": 0.15, "E_t": 1e-6, "skin": 0.3}
+PAPER_SETTING = {"etol": 1e-12, "strain": -0.036, "gamma": 0.3, "E_t": 3.2e-5, "skin": 0.3}
+
+
+def variant_of(record):
+    """(parameter, value) a start of the accuracy runs differs in, or ("paper", None)."""
+    changed = {k: v for k, v in record["settings"].items() if k != "modulus"}
+    if record["E_t"] != 3.2e-5:
+        changed["E_t"] = record["E_t"]
+    return next(iter(changed.items())) if changed else ("paper", None)
+
+
+def accuracy_rows(variants):
+    """Per parameter value: ensemble means of phi_J, beta and Z_J, their change from the tightest
+    value of that parameter (the two intervals combined) and the mean wall time per start; the
+    paper's setting appears once per parameter, as that parameter's value."""
+    groups = {}
+    for r in variants:
+        groups.setdefault(variant_of(r), []).append(r)
+    rows = []
+    for (parameter, value), members in groups.items():
+        entry = {"starts": len(members), "wall_s_mean": float(np.mean([m["wall_s"] for m in members]))}
+        for q in ("phi_J", "beta", "Z_J"):
+            entry[q], entry[q + "_ci95"] = mean_interval([m["jam"][q]["value"] for m in members
+                                                          if m["jam"][q]["value"] is not None])
+        if parameter == "paper":
+            rows += [dict(entry, parameter=p, value=PAPER_SETTING[p]) for p in TIGHTEST]
+        else:
+            rows.append(dict(entry, parameter=parameter, value=value))
+    for r in rows:
+        tight = next((t for t in rows if t["parameter"] == r["parameter"] and t["value"] == TIGHTEST[r["parameter"]]),
+                     None)
+        for q in ("phi_J", "beta", "Z_J"):
+            known = tight is not None and r[q] is not None and tight[q] is not None
+            r[q + "_change"] = r[q] - tight[q] if known else None
+            r[q + "_change_ci95"] = float(np.hypot(r[q + "_ci95"] or 0.0, tight[q + "_ci95"] or 0.0)) if known else None
+    return sorted(rows, key=lambda r: (r["parameter"], r["value"]))
 
 
 def fmt(x, digits=3):
@@ -191,7 +238,21 @@ def table(header, lines):
     return "\n".join([rule, row(header), rule] + [row(l) for l in lines] + [rule, ""])
 
 
-def results_page(records, rows, psi, figures):
+def accuracy_table(accuracy):
+    if not accuracy:
+        return []
+    return ["Accuracy against time: tetrahedra, N = 25, 11 starts per setting, one parameter changed at a time "
+            "from the paper's setting (no G probes); change from that parameter's tightest value (marked *), "
+            "intervals of the two means combined\n",
+            table(["parameter", "value", "starts", "wall s / start", "phi_J", "change", "beta", "change", "Z_J", "change"],
+                  [[r["parameter"], f"{r['value']:g}" + (" *" if r["value"] == TIGHTEST[r["parameter"]] else ""),
+                    r["starts"], fmt(r["wall_s_mean"], 1), pm(r["phi_J"], r["phi_J_ci95"], 4),
+                    pm(r["phi_J_change"], r["phi_J_change_ci95"], 4), pm(r["beta"], r["beta_ci95"], 2),
+                    pm(r["beta_change"], r["beta_change_ci95"], 2), pm(r["Z_J"], r["Z_J_ci95"], 2),
+                    pm(r["Z_J_change"], r["Z_J_change_ci95"], 2)] for r in accuracy])]
+
+
+def results_page(records, rows, psi, figures, accuracy):
     n25 = [r for r in rows if r["N"] == 25 and r["E_t"] == 3.2e-5]
     text = [".. generated by tools/study.py report from raw/; do not edit\n",
             f"Starts recorded: {len(records)}; LAMMPS {sorted({r['lammps'] for r in records})[0]}; "
@@ -221,6 +282,7 @@ def results_page(records, rows, psi, figures):
                     pm(r["beta_mean"], r["beta_maxdev"], 2), pm(r["Z_J_mean"], r["Z_J_ci95"], 2), fmt(r["S_mean"], 4),
                     fmt(r["wall_s_mean"], 1)]
                    for r in rows if r["phase"] != "all"])]
+    text += accuracy_table(accuracy)
     for name, caption in figures:
         text.append(f".. figure:: {name}\n\n   {caption}\n")
     return "\n".join(text)
