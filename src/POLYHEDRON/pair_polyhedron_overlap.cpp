@@ -106,8 +106,12 @@ bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, 
 }
 
 /* ----------------------------------------------------------------------
-   collective: one integer reduction per loop over the pairs (about 1 us
-   on 2 ranks of one node against 0.25 ms for a 25-particle evaluation)
+   collective: one integer reduction per loop over the pairs (0.6 us on
+   2 ranks of one node against 0.25 ms for a 25-particle evaluation). A
+   rank with less work waits here, so LAMMPS's breakdown shows load
+   imbalance as Pair time on every rank. A non-blocking reduction checked
+   at the next evaluation was measured 13% slower per evaluation on 2
+   ranks (12800 tetrahedra: 32.7 against 29.0 ms, best of 3 each).
 ------------------------------------------------------------------------- */
 
 void PairPolyhedronOverlap::raise_kernel_failure()
