@@ -292,21 +292,19 @@ TEST_F(FixJamTest, ShearProbesMeasureGOfEachFittedStateAndLeaveTheProtocolAlone)
 TEST_F(FixJamTest, ARestartFileOfTheFormerFormatStillResumes)
 {
   // bench/scale/tetra_400 keeps a format -2 restart (no modulus parameter, overshoot energy or G)
-  // of the N = 400 run, to be resumed; its history must come back whole
+  // of the N = 400 run after state 88; its history must come back whole: the phi of every state
+  // as in the run's CSV, which goes on to the last state, 89
   const std::string dir = std::string(POLYHEDRON_POTENTIALS_DIR) + "/../bench/scale/tetra_400/";
   command("read_restart " + dir + "jam_tetra_400.restart");
   command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.3 floor 1e-11 file former");
   std::ifstream csv(dir + "jam_tetra_400.csv");
-  std::string line, last;
-  int rows = -1;    // less the header
-  while (std::getline(csv, line)) {
-    ++rows;
-    last = line;
-  }
+  std::string line;
+  std::getline(csv, line);    // header
+  std::vector<double> phi;
+  while (std::getline(csv, line)) phi.push_back(std::stod(line.substr(line.find(',', line.find(',') + 1) + 1)));
   const auto &history = jam_fix()->history;
-  ASSERT_EQ((int) history.size(), rows);
-  const double phi = std::stod(last.substr(last.find(',', last.find(',') + 1) + 1));
-  EXPECT_DOUBLE_EQ(history.back().phi, phi);
+  ASSERT_EQ(history.size() + 1, phi.size());
+  for (std::size_t k = 0; k < history.size(); k++) EXPECT_DOUBLE_EQ(history[k].phi, phi[k]) << "state " << k + 1;
   EXPECT_EQ(history.back().shear_modulus, 0.0);
   EXPECT_EQ(jam_fix()->protocol.stage(), JamStage::EXPAND);
 }
