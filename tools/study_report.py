@@ -66,13 +66,17 @@ def load(out):
     return records
 
 
-def fitted_states(record):
-    """The states the fits used: equilibrium states of the last expansion inside the fit's phi range."""
-    rows = record["rows"]
+def last_expansion(rows):
+    """The equilibrium states of the last expansion (a packing consolidated again after it
+    rearranged starts a new one), steps undone left out."""
     last = max((k + 1 for k, r in enumerate(rows) if r["stage"] == "consolidate"), default=0)
+    return [r for r in rows[last:] if r["stage"] == "expand" and r["equilibrium"] == "1" and r["undone"] == "0"]
+
+
+def fitted_states(record):
+    """The states the fits used: those of the last expansion inside the fit's phi range."""
     lo, hi = record["jam"]["fit_phi_range"] or (1.0, 0.0)
-    return [r for r in rows[last:] if r["stage"] == "expand" and r["equilibrium"] == "1"
-            and r["undone"] == "0" and lo <= float(r["phi"]) <= hi]
+    return [r for r in last_expansion(record["rows"]) if lo <= float(r["phi"]) <= hi]
 
 
 def mean_interval(values, level=0.95):

@@ -18,20 +18,18 @@ for shape in tetrahedron cube octahedron dodecahedron icosahedron; do
       -var seed_position $((10 + k)) -var seed_orientation $((20 + k)) -screen none -log log.$name
   done
 done
-/usr/bin/python3 - <<'PY'
-import csv, glob, json
+/usr/bin/python3 - "$here/../../tools" <<'PY'
+import csv, glob, json, sys
+sys.path.insert(0, sys.argv[1])
+from study_report import fitted_states, last_expansion
 print("| start | phi_J | lowest jammed phi (fitted expansion) | beta | Z_J | worst fitted residual / max(ftol, floor) | most iterations |")
 print("|---|---|---|---|---|---|---|")
 for path in sorted(glob.glob("jam_*.json")):
     name = path[4:-5]
     j = json.load(open(path))
     rows = list(csv.DictReader(open(f"jam_{name}.csv")))
-    # the last expansion: a packing consolidated again after it rearranged starts a new one
-    last = max((k + 1 for k, r in enumerate(rows) if r["stage"] == "consolidate"), default=0)
-    eq = [r for r in rows[last:] if r["stage"] == "expand" and r["equilibrium"] == "1" and r["undone"] == "0"]
-    jammed = [float(r["phi"]) for r in eq if float(r["energy"]) > 0 and float(r["Z"]) > 0]
-    lo, hi = j["fit_phi_range"] or (0, 0)
-    fitted = [r for r in eq if lo <= float(r["phi"]) <= hi]
+    jammed = [float(r["phi"]) for r in last_expansion(rows) if float(r["energy"]) > 0 and float(r["Z"]) > 0]
+    fitted = fitted_states({"rows": rows, "jam": j})
     ftol = j["parameters"]["ftol"]
     worst = max((float(r["residual"]) / max(ftol, float(r["residual_floor"])) for r in fitted), default=float("nan"))
     its = max(int(r["iterations"]) for r in rows)

@@ -16,6 +16,14 @@
 
 namespace LAMMPS_NS {
 
+// where each rank's block starts in the concatenation of blocks of these sizes
+inline std::vector<int> block_offsets(const std::vector<int> &counts)
+{
+  std::vector<int> offsets(counts.size(), 0);
+  for (std::size_t p = 1; p < counts.size(); p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+  return offsets;
+}
+
 // Every rank's `mine`, concatenated in rank order on rank 0 (empty elsewhere); collective.
 template <class T> std::vector<T> gather_on_rank0(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm world)
 {
@@ -27,10 +35,24 @@ template <class T> std::vector<T> gather_on_rank0(const std::vector<T> &mine, MP
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
   std::vector<T> all;
   if (me == 0) {
-    for (int p = 1; p < nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+    offsets = block_offsets(counts);
     all.resize((size_t) offsets.back() + counts.back());
   }
   MPI_Gatherv(mine.data(), count, type, all.data(), counts.data(), offsets.data(), type, 0, world);
+  return all;
+}
+
+// The same concatenation on every rank; collective.
+template <class T> std::vector<T> gather_on_all_ranks(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm world)
+{
+  int nprocs;
+  MPI_Comm_size(world, &nprocs);
+  const int count = (int) mine.size();
+  std::vector<int> counts(nprocs);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  const std::vector<int> offsets = block_offsets(counts);
+  std::vector<T> all((size_t) offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), count, type, all.data(), counts.data(), offsets.data(), type, world);
   return all;
 }
 

@@ -17,6 +17,7 @@
 #include "fix.h"
 #include "fix_jam.h"
 #include "force.h"
+#include "gather_on_rank0.h"
 #include "input.h"
 #include "min_polyhedron.h"
 #include "modify.h"
@@ -246,13 +247,7 @@ std::vector<double> Jam::save_particles()
                              (double) atom->image[i], atom->quat[i][0], atom->quat[i][1], atom->quat[i][2],
                              atom->quat[i][3]});
   }
-  int count = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
-  std::vector<double> all((size_t) offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
-  return all;
+  return gather_on_all_ranks(mine, MPI_DOUBLE, world);
 }
 
 /* ----------------------------------------------------------------------

@@ -88,9 +88,10 @@ PolyGeom::Pose PairPolyhedronOverlap::pose(int i) const
 
 /* ----------------------------------------------------------------------
    overlap of atoms i and j from the kernel; a pair its internal
-   consistency checks reject is skipped and remembered, and the loop that
-   asked raises it on every rank (raise_kernel_failure), so that the
-   message reaches log.lammps whichever rank owns the pair
+   consistency checks reject is skipped and remembered (as in the Hessian
+   loop), and the loop that asked raises it on every rank
+   (raise_kernel_failure), so that the message reaches log.lammps
+   whichever rank owns the pair
 ------------------------------------------------------------------------- */
 
 bool PairPolyhedronOverlap::overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov,
@@ -494,7 +495,6 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
   const int nlocal = atom->nlocal;
   PolyGeom::Matrix12 block;
   int pairs = 0;
-  std::string failure;    // the first pair the kernel could not handle, raised by every rank
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const PolyGeom::Pose pose_i = pose(i);
@@ -511,8 +511,9 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
                                   : pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]),
                                                          pose(j), law, block, rotate != 0);
       } catch (std::exception &e) {
-        if (failure.empty())
-          failure = fmt::format("Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
+        if (kernel_failure.empty())
+          kernel_failure =
+              fmt::format("Pair polyhedron/overlap: Hessian of atoms {} and {}: {}", tag[i], tag[j], e.what());
       }
       if (!touching) continue;
       pairs++;
@@ -532,7 +533,7 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
       }
     }
   }
-  raise_first_error(error, world, failure, FLERR);
+  raise_kernel_failure();
   return pairs;
 }
 

@@ -100,7 +100,7 @@ class PairPolyhedronOverlap : public Pair {
   void allocate();
   PolyGeom::Pose pose(int) const;
   bool overlap(int i, const PolyGeom::Pose &pose_i, int j, PolyGeom::Overlap &ov, unsigned want);
-  std::string kernel_failure;    // the first pair overlap() could not handle since the last check
+  std::string kernel_failure;    // the first pair the kernel (overlap or Hessian) rejected since the last check
   void raise_kernel_failure();
   double largest_circumradius() const;
   void check_run_settings(double cutmax);
