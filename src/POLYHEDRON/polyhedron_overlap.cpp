@@ -85,24 +85,25 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
   const double rsum = a.circumradius + b.circumradius;
   const Vec3 dx = pb.x - pa.x;
   if (dx.squaredNorm() >= rsum * rsum) return false;
+  reserve_for(a, b);
 
   // Each quantity is computed the same way whichever shape is called A (the transpose of
   // ra^T rb is rb^T ra bit for bit), so swapping A and B gives bitwise the same answer.
+  // A plane with the other's bounding sphere outside, or the plane the other's centre lies
+  // farthest outside of with all the other's vertices on or outside it, separates the pair; each
+  // part of the relative pose is formed only once the cheaper tests have not separated it.
+  snap_ = snap_tolerance * rsum;
+  int facing_a, facing_b;
   const Mat3 ra = pa.q.toRotationMatrix(), rb = pb.q.toRotationMatrix();
-  const Mat3 rab = ra.transpose() * rb;        // B body frame -> A body frame
   const Vec3 ta = ra.transpose() * dx;         // B's centre, A frame
   const Vec3 tb = -(rb.transpose() * dx);      // A's centre, B frame
-  snap_ = snap_tolerance * rsum;
-
-  // A plane with the other's bounding sphere outside, or the plane the other's centre lies
-  // farthest outside of with all the other's vertices on or outside it, separates the pair.
-  int facing_a, facing_b;
-  if (sphere_outside_a_plane(a, ta, b.circumradius, centre_out_a_, facing_a) ||
-      sphere_outside_a_plane(b, tb, a.circumradius, centre_out_b_, facing_b))
-    return false;
-  const double reach_b = reach_past_plane(a, facing_a, centre_out_a_, rab, ta, b);
+  if (sphere_outside_a_plane(a, ta, b.circumradius, centre_out_a_.data(), facing_a)) return false;
+  if (sphere_outside_a_plane(b, tb, a.circumradius, centre_out_b_.data(), facing_b)) return false;
+  const Mat3 rab = ra.transpose() * rb;        // B body frame -> A body frame
+  const Mat3 rba = rab.transpose();            // evaluated once: both reaches and the cuts use it
+  const double reach_b = reach_past_plane(a, facing_a, centre_out_a_.data(), rba, b, past_facing_b_.data());
   if (reach_b <= snap_) return false;
-  const double reach_a = reach_past_plane(b, facing_b, centre_out_b_, rab.transpose(), tb, a);
+  const double reach_a = reach_past_plane(b, facing_b, centre_out_b_.data(), rab, a, past_facing_a_.data());
   if (reach_a <= snap_) return false;
 
   // clip the shape that reaches less far past the other's facing plane: the first cut then leaves
@@ -111,40 +112,45 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
                                                                       pb.x.data(), pb.x.data() + 3, pa.x.data(), pa.x.data() + 3));
   const ConvexShape &x = clip_b ? b : a, &y = clip_b ? a : b;
   const Vec3 t = clip_b ? tb : ta;
-  if (!clip_by_planes(x, y, clip_b ? rab.transpose() : rab, clip_b ? centre_out_a_ : centre_out_b_)) return false;
+  // x's distances to y's facing plane, when the reach measured them, are the first cut's
+  const double *first_cut = (clip_b ? reach_b : reach_a) == HUGE_VAL ? nullptr
+                            : clip_b                                 ? past_facing_b_.data()
+                                                                     : past_facing_a_.data();
+  if (!clip_by_planes(x, y, clip_b ? rba : rab, clip_b ? centre_out_a_.data() : centre_out_b_.data(),
+                      clip_b ? facing_a : facing_b, first_cut))
+    return false;
+  const ClippedFace *faces = clipped_.data(), *faces_end = faces + nclipped_;
 
   // A reference point inside the intersection keeps the pyramid heights small and accurate.
   double total_area = 0.0;
   Vec3 ref = Vec3::Zero();
-  for (const auto &c : clipped_) {
-    total_area += c.area;
-    ref += c.area * c.centroid;
+  for (const ClippedFace *c = faces; c != faces_end; ++c) {
+    total_area += c->area;
+    ref += c->area * c->centroid;
   }
   ref /= total_area;
 
+  // volume and its first moment; in x's frame dV/dx_x and the rotational gradients about x's and
+  // y's centres
   double volume = 0.0;
-  Vec3 moment = Vec3::Zero();
-  for (const auto &c : clipped_) {
-    const double pyramid = c.area * (c.offset - c.normal.dot(ref)) / 3.0;
+  Vec3 moment = Vec3::Zero(), grad = Vec3::Zero(), rot_x = Vec3::Zero(), rot_y = Vec3::Zero();
+  for (const ClippedFace *c = faces; c != faces_end; ++c) {
+    const double pyramid = c->area * (c->offset - c->normal.dot(ref)) / 3.0;
     volume += pyramid;
-    moment += pyramid * (0.75 * (c.centroid - ref));
+    moment += pyramid * (0.75 * (c->centroid - ref));
+    if (c->own) grad += c->area * c->normal;
+    if (want & WANT_TORQUE) {
+      if (c->own)
+        rot_x += c->area * c->centroid.cross(c->normal);
+      else
+        rot_y += c->area * (c->centroid - t).cross(c->normal);
+    }
   }
   if (!(volume > 0.0)) return false;
   out.volume = volume;
 
-  // sums in x's frame: dV/dx_x, rotational gradients about x's and y's centres
   const Mat3 &rx = clip_b ? rb : ra;
-  Vec3 grad = Vec3::Zero(), rot_x = Vec3::Zero(), rot_y = Vec3::Zero();
-  if (want & (WANT_GRADIENT | WANT_CONTACT | WANT_TORQUE))
-    for (const auto &c : clipped_)
-      if (c.own) grad += c.area * c.normal;
   if (want & WANT_TORQUE) {
-    for (const auto &c : clipped_) {
-      if (c.own)
-        rot_x += c.area * c.centroid.cross(c.normal);
-      else
-        rot_y += c.area * (c.centroid - t).cross(c.normal);
-    }
     out.grad_rotA = rx * (clip_b ? rot_y : rot_x);
     out.grad_rotB = rx * (clip_b ? rot_x : rot_y);
   }
@@ -164,6 +170,38 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
   return true;
 }
 
+/* ----------------------------------------------------------------------
+   grow the scratch buffers to what a pair of these shapes can need: each
+   cut leaves a polytope with a degree-3 surface graph and at most one face
+   per label (the faces of x and the planes of y), so by Euler's formula at
+   most 2 F - 4 vertices for F labels. Buffers only grow, so a run of calls
+   on the same shapes allocates nothing, and the per-label arrays keep their
+   reset state between calls.
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::reserve_for(const ConvexShape &a, const ConvexShape &b)
+{
+  const std::size_t labels = a.faces.size() + b.faces.size();
+  if (labels <= labels_) return;
+  labels_ = labels;
+  capacity_ = (int) (2 * labels);
+  for (auto &w : work_) w.resize(capacity_);
+  dist_.resize(capacity_);
+  remap_.resize(capacity_);
+  centre_out_a_.resize(labels);
+  centre_out_b_.resize(labels);
+  past_facing_a_.resize(capacity_);    // a shape of F faces has at most 2 F - 4 vertices
+  past_facing_b_.resize(capacity_);
+  ny_.resize(labels);
+  dy_.resize(labels);
+  order_.resize(labels);
+  clipped_.resize(labels);
+  leaving_.resize(labels, -1);
+  face_area2_.resize(labels, 0.0);
+  face_centroid6_.resize(labels, Vec3::Zero());
+  apex_.resize(labels, -1);
+}
+
 /* ---------------------------------------------------------------------- */
 
 double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const ConvexShape &b,
@@ -181,34 +219,45 @@ double OverlapCalculator::volume(const ConvexShape &a, const Pose &pa, const Con
 ------------------------------------------------------------------------- */
 
 bool OverlapCalculator::sphere_outside_a_plane(const ConvexShape &own, const Vec3 &t, double other_radius,
-                                               std::vector<double> &centre_out, int &facing) const
+                                               double *centre_out, int &facing) const
 {
-  const std::size_t nf = own.faces.size();
-  centre_out.resize(nf);
+  const int nf = (int) own.faces.size();
+  const Vec3 *normals = own.normals.data();
+  const double *offsets = own.offsets.data();
   facing = 0;
-  for (std::size_t f = 0; f < nf; ++f) {
-    centre_out[f] = own.normals[f].dot(t) - own.offsets[f];
-    if (centre_out[f] >= other_radius) return true;
-    if (centre_out[f] > centre_out[facing]) facing = (int) f;
+  double farthest = -HUGE_VAL;    // in a register, not read back from centre_out
+  for (int f = 0; f < nf; ++f) {
+    const double out = normals[f].dot(t) - offsets[f];
+    centre_out[f] = out;
+    if (out >= other_radius) return true;
+    if (out > farthest) {
+      farthest = out;
+      facing = f;
+    }
   }
   return false;
 }
 
 /* ----------------------------------------------------------------------
    how far the other's vertices reach into own's half-space `facing`
-   (r: other's frame -> own frame, t: other's centre in own's frame);
-   unbounded when the other's centre is inside, since no plane of own can
-   then separate
+   (r: own's frame -> the other's); their signed distances outside the
+   plane go to dist. Unbounded, and dist left alone, when the other's centre
+   is inside, since no plane of own can then separate.
 ------------------------------------------------------------------------- */
 
-double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, const std::vector<double> &centre_out,
-                                           const Mat3 &r, const Vec3 &t, const ConvexShape &other) const
+double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, const double *centre_out,
+                                           const Mat3 &r, const ConvexShape &other, double *dist) const
 {
   if (centre_out[facing] <= 0.0) return HUGE_VAL;
-  const Vec3 n = r.transpose() * own.normals[facing];    // in the other's frame
-  const double d = own.offsets[facing] - own.normals[facing].dot(t);
+  const Vec3 n = r * own.normals[facing];    // in the other's frame
+  const double d = -centre_out[facing];
+  const int nv = (int) other.vertices.size();
+  const Vec3 *v = other.vertices.data();
   double reach = -HUGE_VAL;
-  for (const Vec3 &v : other.vertices) reach = std::max(reach, d - n.dot(v));
+  for (int i = 0; i < nv; ++i) {
+    dist[i] = n.dot(v[i]) - d;
+    reach = std::max(reach, -dist[i]);
+  }
   return reach;
 }
 
@@ -221,70 +270,74 @@ double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, c
 ------------------------------------------------------------------------- */
 
 bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r,
-                                       const std::vector<double> &x_out)
+                                       const double *x_out, int facing, const double *facing_dist)
 {
   x_ = &x;
-  const std::size_t nfy = y.faces.size();
-  ny_.resize(nfy);
-  dy_.resize(nfy);
-  order_.clear();
-  for (std::size_t g = 0; g < nfy; ++g) {
+  const int nfy = (int) y.faces.size();
+  nfy_ = nfy;
+  int nplanes = 0;
+  for (int g = 0; g < nfy; ++g) {
     ny_[g] = r * y.normals[g];
     dy_[g] = -x_out[g];    // from y's exact plane: fewer roundings than ny_·t
-    if (x_out[g] > -x.circumradius) order_.emplace_back(x_out[g], (int) g);    // cuts x's bounding sphere
+    if (x_out[g] > -x.circumradius) order_[nplanes++] = {x_out[g], g};    // cuts x's bounding sphere
   }
-  std::sort(order_.begin(), order_.end(), [](const auto &p, const auto &q) { return p.first > q.first; });
+  std::sort(order_.begin(), order_.begin() + nplanes, [](const auto &p, const auto &q) { return p.first > q.first; });
 
   const int nfx = (int) x.faces.size();
-  leaving_.assign(nfx + nfy, -1);
-  const std::vector<GraphVertex> *poly = &x.graph;
-  int spare = 0;
-  // a sphere about the piece left by the first cut: later planes that it lies inside cannot cut
+  const GraphVertex *poly = x.graph.data();
+  int size = (int) x.graph.size(), spare = 0;
   Vec3 centre = Vec3::Zero();
   double radius = HUGE_VAL;
-  for (const auto &plane : order_) {
-    const Vec3 &n = ny_[plane.second];
-    const double d = dy_[plane.second];
-    if (n.dot(centre) - d + radius <= 0.0) continue;
-    const Cut cut = clip(*poly, work_[spare], n, d, nfx + plane.second);
+  // y's many planes pay for a sphere about the piece left by the first cut, since later planes
+  // that it lies inside cannot cut; a handful of planes do not (measured, bench/README.md)
+  const bool cull = nplanes > CULL_MIN_PLANES;
+  for (int p = 0; p < nplanes; ++p) {
+    const int g = order_[p].second;
+    const Vec3 &n = ny_[g];
+    const double d = dy_[g];
+    if (radius != HUGE_VAL && n.dot(centre) - d + radius <= 0.0) continue;
+    GraphVertex *dst = work_[spare].data();
+    const Cut cut = p == 0 && g == facing && facing_dist
+                        ? clip(poly, size, dst, nfx + g, [&](int i) { return facing_dist[x.graph_vertex[i]]; })
+                        : clip(poly, size, dst, nfx + g, [&](int i) { return n.dot(poly[i].pos) - d; });
     if (cut == Cut::EMPTY) return false;
     if (cut == Cut::NONE) continue;
-    poly = &work_[spare];
+    poly = dst;
     spare ^= 1;
-    if (radius == HUGE_VAL) bounding_sphere(*poly, centre, radius);
+    if (cull && radius == HUGE_VAL) bounding_sphere(poly, size, centre, radius);
   }
-  integrate_faces(*poly);
-  return !clipped_.empty();
+  integrate_faces(poly, size);
+  return nclipped_ > 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void OverlapCalculator::bounding_sphere(const std::vector<GraphVertex> &poly, Vec3 &centre, double &radius)
+void OverlapCalculator::bounding_sphere(const GraphVertex *poly, int size, Vec3 &centre, double &radius)
 {
   centre = Vec3::Zero();
-  for (const auto &v : poly) centre += v.pos;
-  centre /= (double) poly.size();
+  for (int i = 0; i < size; ++i) centre += poly[i].pos;
+  centre /= (double) size;
   double r2 = 0.0;
-  for (const auto &v : poly) r2 = std::max(r2, (v.pos - centre).squaredNorm());
+  for (int i = 0; i < size; ++i) r2 = std::max(r2, (poly[i].pos - centre).squaredNorm());
   radius = std::sqrt(r2);
 }
 
 /* ----------------------------------------------------------------------
-   keep the part of polytope src with n·x <= d in dst; the cut surface is a
-   new face labelled `label`. Vertices on the plane (snapped) are kept.
+   keep the part of polytope src with signed distance distance(i) <= 0 from
+   a plane in dst; the cut surface is a new face labelled `label`. Vertices
+   on the plane (snapped) are kept.
 ------------------------------------------------------------------------- */
 
-OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst,
-                                               const Vec3 &n, double d, int label)
+template <class Distance>
+OverlapCalculator::Cut OverlapCalculator::clip(const GraphVertex *src, int &size, GraphVertex *dst, int label,
+                                               Distance distance)
 {
-  const int nsrc = (int) src.size();
-  dist_.resize(nsrc);
-  remap_.resize(nsrc);
-  double *dist = dist_.data();    // raw pointers, not reloaded after every store into dst
+  const int nsrc = size;
+  double *dist = dist_.data();
   int *remap = remap_.data();
   int kept = 0, inside = 0;
   for (int i = 0; i < nsrc; ++i) {
-    const double s = snapped(n.dot(src[i].pos) - d, snap_);
+    const double s = snapped(distance(i), snap_);
     dist[i] = s;
     inside += s < 0.0;
     remap[i] = s <= 0.0 ? kept : -1;
@@ -292,7 +345,9 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
   }
   if (inside == 0) return Cut::EMPTY;
   if (kept == nsrc) return Cut::NONE;
-  dst.resize(kept);
+  // kept vertices first, in their order, then a new vertex wherever an edge u-w leaves the
+  // half-space; the new vertices' neighbours on the cut are linked below
+  int next = kept;
   for (int i = 0; i < nsrc; ++i) {
     if (remap[i] < 0) continue;
     const GraphVertex &u = src[i];
@@ -304,15 +359,15 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
         v.nbr[k] = remap[w];
         continue;
       }
-      // a new vertex where the edge u-w leaves the half-space; its neighbours on the cut are linked below
-      const Vec3 pos = u.pos + (dist[i] / (dist[i] - dist[w])) * (src[w].pos - u.pos);
-      v.nbr[k] = kept + (int) fresh_.size();
-      fresh_.push_back({pos, {remap[i], -1, -1}, {u.face[(k + 2) % 3], label, u.face[k]}});
+      if (next == capacity_) throw std::logic_error("POLYHEDRON overlap kernel: a cut made more vertices than a convex polytope has");
+      v.nbr[k] = next;
+      dst[next++] = {u.pos + (dist[i] / (dist[i] - dist[w])) * (src[w].pos - u.pos),
+                     {remap[i], -1, -1},
+                     {u.face[(k + 2) % 3], label, u.face[k]}};
     }
   }
-  dst.insert(dst.end(), fresh_.begin(), fresh_.end());
-  fresh_.clear();
-  link_caps(dst, kept);
+  link_caps(dst, kept, next);
+  size = next;
   return Cut::CLIPPED;
 }
 
@@ -324,9 +379,8 @@ OverlapCalculator::Cut OverlapCalculator::clip(const std::vector<GraphVertex> &s
    each way (distances are snapped far above rounding), so q is found by label.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new)
+void OverlapCalculator::link_caps(GraphVertex *poly, int first_new, int n)
 {
-  const int n = (int) poly.size();
   bool consistent = true;
   for (int p = first_new; p < n; ++p) {
     int &leaving = leaving_[poly[p].face[2]];
@@ -352,33 +406,39 @@ void OverlapCalculator::link_caps(std::vector<GraphVertex> &poly, int first_new)
    areas along the exact plane normal; no face needs to be walked.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::integrate_faces(const std::vector<GraphVertex> &poly)
+void OverlapCalculator::integrate_faces(const GraphVertex *poly, int size)
 {
   const ConvexShape &x = *x_;
-  const int nfx = (int) x.faces.size(), nlabels = nfx + (int) ny_.size();
-  face_area2_.assign(nlabels, 0.0);
-  face_centroid6_.assign(nlabels, Vec3::Zero());
-  apex_.assign(nlabels, -1);
-  for (int v = 0; v < (int) poly.size(); ++v)
+  const int nfx = (int) x.faces.size(), nlabels = nfx + nfy_;
+  double *area2 = face_area2_.data();
+  Vec3 *centroid6 = face_centroid6_.data();
+  int *apex = apex_.data();
+  for (int v = 0; v < size; ++v)
     for (int s = 0; s < 3; ++s) {
       const int label = poly[v].face[s];
-      if (apex_[label] < 0) {
-        apex_[label] = v;    // the edges from the apex add nothing
+      if (apex[label] < 0) {
+        apex[label] = v;    // the edges from the apex add nothing
         continue;
       }
       const Vec3 &normal = label < nfx ? x.normals[label] : ny_[label - nfx];
-      const Vec3 &p0 = poly[apex_[label]].pos, &p1 = poly[v].pos, &p2 = poly[poly[v].nbr[s]].pos;
+      const Vec3 &p0 = poly[apex[label]].pos, &p1 = poly[v].pos, &p2 = poly[poly[v].nbr[s]].pos;
       const double tri2 = normal.dot((p1 - p0).cross(p2 - p0));
-      face_area2_[label] += tri2;
-      face_centroid6_[label] += tri2 * (p0 + p1 + p2);
+      area2[label] += tri2;
+      centroid6[label] += tri2 * (p0 + p1 + p2);
     }
-  clipped_.clear();
+  // in label order, putting each used label back to its reset state
+  nclipped_ = 0;
   for (int label = 0; label < nlabels; ++label) {
-    const double area2 = face_area2_[label];
-    if (!(area2 > 0.0)) continue;
+    if (apex[label] < 0) continue;
+    const double face_area2 = area2[label];
+    const Vec3 face_centroid6 = centroid6[label];
+    apex[label] = -1;
+    area2[label] = 0.0;
+    centroid6[label] = Vec3::Zero();
+    if (!(face_area2 > 0.0)) continue;
     const bool own = label < nfx;
-    clipped_.push_back({own ? label : label - nfx, own, 0.5 * area2, face_centroid6_[label] / (3.0 * area2),
-                        own ? x.normals[label] : ny_[label - nfx], own ? x.offsets[label] : dy_[label - nfx]});
+    clipped_[nclipped_++] = {own ? label : label - nfx, own, 0.5 * face_area2, face_centroid6 / (3.0 * face_area2),
+                             own ? x.normals[label] : ny_[label - nfx], own ? x.offsets[label] : dy_[label - nfx]};
   }
 }
 
@@ -391,9 +451,11 @@ Topology OverlapCalculator::classify(const ConvexShape &x, const ConvexShape &y,
 {
   faces_x_.clear();
   faces_y_.clear();
-  for (const auto &c : clipped_)
+  for (int i = 0; i < nclipped_; ++i) {
+    const ClippedFace &c = clipped_[i];
     if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
       (c.own ? faces_x_ : faces_y_).push_back(c.face);
+  }
   if (faces_x_.empty() || faces_y_.empty()) return Topology::OTHER;
   return combine(feature_of(x, faces_x_), feature_of(y, faces_y_));
 }

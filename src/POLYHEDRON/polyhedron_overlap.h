@@ -6,8 +6,9 @@
    its translational and rotational gradients, centroid, contact depth,
    normal and contact topology.
 
-   Rejection first: bounding spheres; a face plane with the other's bounding
-   sphere outside; each shape's facing plane (the one the other's centre lies
+   Rejection first, cheapest first: bounding spheres; a face plane of A with
+   B's bounding sphere outside (before B's rotation is even formed), then of B
+   with A's; each shape's facing plane (the one the other's centre lies
    farthest outside of) against the other's vertices.
 
    Method: A∩B is one shape, x, clipped by the half-spaces of the other, y,
@@ -16,8 +17,11 @@
    lies in. x is the shape that reaches less far past the other's facing
    plane, so a vertex poking into a face is cut along its own short edges;
    y's planes go in order of how far x's centroid lies outside them, so the
-   first cut of a shallow contact leaves a small piece and later planes only
-   test its few vertices (or miss its bounding sphere). Each face f of x∩y
+   first cut (y's facing plane, whose distances the rejection test already
+   measured) of a shallow contact leaves a small piece and later planes only
+   test its few vertices (or, for y with many planes, miss its bounding
+   sphere). Scratch buffers are sized once per shape pair, never per call.
+   Each face f of x∩y
    contributes its area A_f and centroid c_f; with a point r inside
        V         = 1/3 Σ_f A_f (d_f - n_f·r)       (d_f, n_f: exact face plane)
        dV/dx_x   = Σ_{f in x} A_f n_f              (outward normals)
@@ -46,6 +50,9 @@ namespace PolyGeom {
 
 using Mat3 = Eigen::Matrix3d;
 
+// Above this many of the other's planes to clip by, a sphere about the first cut's piece culls
+// the planes that cannot cut it.
+constexpr int CULL_MIN_PLANES = 8;
 // Signed distances this close to a plane, relative to the sum of circumradii, count as zero.
 constexpr double SNAP_TOLERANCE = 1.0e-14;
 // A face takes part in the contact topology when its share of the normal-projected contact
@@ -104,34 +111,41 @@ class OverlapCalculator {
   };
   enum class Cut { NONE, CLIPPED, EMPTY };
 
-  bool sphere_outside_a_plane(const ConvexShape &own, const Vec3 &t, double other_radius,
-                              std::vector<double> &centre_out, int &facing) const;
-  double reach_past_plane(const ConvexShape &own, int facing, const std::vector<double> &centre_out, const Mat3 &r,
-                          const Vec3 &t, const ConvexShape &other) const;
-  bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const std::vector<double> &x_out);
-  static void bounding_sphere(const std::vector<GraphVertex> &poly, Vec3 &centre, double &radius);
-  Cut clip(const std::vector<GraphVertex> &src, std::vector<GraphVertex> &dst, const Vec3 &n, double d, int label);
-  void link_caps(std::vector<GraphVertex> &poly, int first_new);
-  void integrate_faces(const std::vector<GraphVertex> &poly);
+  bool sphere_outside_a_plane(const ConvexShape &own, const Vec3 &t, double other_radius, double *centre_out,
+                              int &facing) const;
+  double reach_past_plane(const ConvexShape &own, int facing, const double *centre_out, const Mat3 &r,
+                          const ConvexShape &other, double *dist) const;
+  void reserve_for(const ConvexShape &a, const ConvexShape &b);
+  bool clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r, const double *x_out, int facing,
+                      const double *facing_dist);
+  static void bounding_sphere(const GraphVertex *poly, int size, Vec3 &centre, double &radius);
+  template <class Distance> Cut clip(const GraphVertex *src, int &size, GraphVertex *dst, int label, Distance distance);
+  void link_caps(GraphVertex *poly, int first_new, int n);
+  void integrate_faces(const GraphVertex *poly, int size);
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
   bool compute_snapped(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb, Overlap &out,
                        unsigned want, double snap_tolerance);
+  // Scratch sized for the largest pair met so far (reserve_for): labels_ face labels, capacity_ vertices.
+  std::size_t labels_ = 0;
+  int capacity_ = 0;
   std::vector<double> centre_out_a_, centre_out_b_;    // the other's centre outside each face plane
+  std::vector<double> past_facing_a_, past_facing_b_;  // each vertex outside the other's facing plane
   const ConvexShape *x_ = nullptr;  // the shape being clipped
+  int nfy_ = 0;                     // y's face count
   std::vector<Vec3> ny_;            // y's normals, x frame
   std::vector<double> dy_;          // y's offsets, x frame
   std::vector<std::pair<double, int>> order_;    // (x's centre outside the plane, plane of y), clipping order
   std::vector<GraphVertex> work_[2];             // the clipped polytope, alternating buffers
   std::vector<double> dist_;
   std::vector<int> remap_;
-  std::vector<GraphVertex> fresh_;               // the new vertices of a cut, before they join the polytope
   std::vector<int> leaving_;                     // [face label]: new vertex where that face leaves the cut, or -1
   std::vector<double> face_area2_;               // [face label]: twice the area of that face of the polytope
   std::vector<Vec3> face_centroid6_;             // [face label]: 6 x its first area moment
   std::vector<int> apex_;                        // [face label]: the vertex its fan starts from, or -1
-  std::vector<ClippedFace> clipped_;
+  std::vector<ClippedFace> clipped_;             // the first nclipped_ are the faces of x ∩ y
+  int nclipped_ = 0;
   std::vector<int> faces_x_, faces_y_;           // faces carrying the contact, for its topology
 };
 

@@ -275,7 +275,7 @@ namespace {
        w_j.face = {F_{j-1}, F_j, F_{k-1}}
      so F_{k-1} runs along the zero-length edges and every face keeps its loop. */
   std::vector<GraphVertex> degree_three_graph(const std::vector<Vec3> &vertices,
-                                              const std::vector<std::vector<int>> &faces)
+                                              const std::vector<std::vector<int>> &faces, std::vector<int> &origin)
   {
     // around[v][next] = {face, previous}: in a face's loop prev -> v -> next
     std::vector<std::map<int, std::pair<int, int>>> around(vertices.size());
@@ -287,7 +287,7 @@ namespace {
     std::vector<GraphVertex> graph;
     std::map<std::pair<int, int>, int> holder;    // (vertex, neighbour) -> graph vertex with that edge
     std::vector<std::array<int, 3>> target;       // the original vertex behind each nbr entry, or -1
-    std::vector<int> origin;                      // the original vertex of each graph vertex
+    origin.clear();                               // the original vertex of each graph vertex
     for (std::size_t v = 0; v < vertices.size(); ++v) {
       std::vector<int> a, face;
       for (int next = around[v].begin()->first; a.size() < around[v].size();) {
@@ -380,7 +380,7 @@ ConvexShape make_shape(const std::string &name, std::vector<Vec3> vertices,
 
   shape.vertices = vertices;
   shape.faces = faces;
-  shape.graph = degree_three_graph(vertices, faces);
+  shape.graph = degree_three_graph(vertices, faces, shape.graph_vertex);
   for (const auto &entry : directed)
     if (entry.first.first < entry.first.second)
       shape.edges.push_back({{entry.first.first, entry.first.second},

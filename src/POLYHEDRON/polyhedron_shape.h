@@ -55,6 +55,7 @@ struct ConvexShape {
   std::vector<double> face_areas;
   std::vector<Edge> edges;
   std::vector<GraphVertex> graph;         // degree-3 surface graph
+  std::vector<int> graph_vertex;          // the vertex each graph vertex sits on
   double volume = 0.0;
   double area = 0.0;
   double circumradius = 0.0;    // largest vertex distance from the centroid

@@ -5,8 +5,25 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <new>
+
+// Every heap allocation of this test program is counted, so that a test can tell that the
+// kernel allocates nothing per call.
+namespace {
+std::atomic<long> allocations{0};
+}
+void *operator new(std::size_t n)
+{
+  ++allocations;
+  if (void *p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void *p) noexcept { std::free(p); }
+void operator delete(void *p, std::size_t) noexcept { std::free(p); }
 
 using namespace PolyGeom;
 using PolyTest::platonic;
@@ -481,10 +498,14 @@ TEST(PolyhedronOverlapGradients, SwappingTheParticlesChangesNoBit)
 {
   std::mt19937_64 rng(7);
   int overlapping = 0;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 3000; ++i) {
     const ConvexShape &a = platonic(NAMES[i % 5]), &b = platonic(NAMES[(i / 5) % 5]);
     const Pose pa = random_pose_near(rng, 3.0);
-    const Pose pb{pa.x + random_pose_near(rng, a.circumradius + b.circumradius).x, PolyTest::random_rotation(rng)};
+    Pose pb{pa.x + random_pose_near(rng, a.circumradius + b.circumradius).x, PolyTest::random_rotation(rng)};
+    // a third of the pairs aligned, half of those offset along one body axis: coplanar faces and
+    // ties between the two ways of clipping
+    if (i % 3 == 2) pb.q = pa.q;
+    if (i % 6 == 5) pb.x = pa.x + pa.q * Vec3(0.6 * (pb.x - pa.x).norm(), 0.0, 0.0);
     const Overlap o = overlap(a, pa, b, pb), swapped = overlap(b, pb, a, pa);
     overlapping += o.volume > 0.0;
     EXPECT_EQ(swapped.volume, o.volume);
@@ -497,6 +518,30 @@ TEST(PolyhedronOverlapGradients, SwappingTheParticlesChangesNoBit)
     EXPECT_EQ(swapped.topology, o.topology);
   }
   EXPECT_GT(overlapping, 500);
+}
+
+TEST(PolyhedronOverlapCost, CallsAfterTheFirstOnTheSameShapesAllocateNothing)
+{
+  std::vector<std::pair<Pose, Pose>> poses;
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 400; ++i) {
+    const Pose pa = random_pose_near(rng, 3.0);
+    poses.push_back({pa, Pose{pa.x + random_pose_near(rng, 2.5).x, PolyTest::random_rotation(rng)}});
+  }
+  OverlapCalculator calc;
+  Overlap o;
+  auto all_pairs = [&] {
+    int overlapping = 0;
+    for (const char *na : NAMES)
+      for (const char *nb : NAMES)
+        for (const auto &p : poses) overlapping += calc.compute(platonic(na), p.first, platonic(nb), p.second, o);
+    return overlapping;
+  };
+  const int warm = all_pairs();
+  const long before = allocations;
+  EXPECT_EQ(all_pairs(), warm);
+  EXPECT_EQ(allocations - before, 0);
+  EXPECT_GT(warm, 1000);
 }
 
 TEST(PolyhedronOverlapContinuity, ScriptedPathsAcrossTopologyChanges)

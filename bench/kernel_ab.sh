@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The working tree's overlap kernel against the one of git revision REV (default HEAD), timed in
+# one process on the same poses, benchmarks interleaved at random, the fastest of REPS repetitions
+# kept (on a shared machine the minimum is what the load leaves alone). Prints a markdown table.
+#   bench/kernel_ab.sh [REV]      REPS=15 by default
+set -euo pipefail
+repo=$(cd "$(dirname "$0")/.." && pwd)
+rev=${1:-HEAD}
+reps=${REPS:-15}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/baseline"
+for f in polyhedron_overlap.h polyhedron_overlap.cpp polyhedron_shape.h polyhedron_shape.cpp polyhedron_rotation.h; do
+  git -C "$repo" show "$rev:src/POLYHEDRON/$f" > "$work/baseline/$f"
+done
+flags=(-O3 -DNDEBUG -std=c++17 -I/usr/include/eigen3 -I"$repo/bench/kernel_ab")
+build_kernel() {    # namespace source-dir
+  for f in polyhedron_overlap polyhedron_shape; do
+    g++ "${flags[@]}" -DPolyGeom=PolyGeom_$1 -I"$2" -c "$2/$f.cpp" -o "$work/$1_$f.o"
+  done
+  g++ "${flags[@]}" -DPolyGeom=PolyGeom_$1 -DKERNEL_NS=$1 -I"$2" -c "$repo/bench/kernel_ab/adapter.cpp" -o "$work/$1_adapter.o"
+}
+build_kernel current "$repo/src/POLYHEDRON"
+build_kernel baseline "$work/baseline"
+g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
+g++ "$work"/*.o -lbenchmark -lpthread -o "$work/ab_bench"
+"$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time=0.1 --benchmark_enable_random_interleaving=true \
+  --benchmark_format=csv 2>/dev/null |
+  /usr/bin/python3 -c '
+import csv, sys
+best = {}
+for row in csv.reader(sys.stdin):
+    if len(row) < 4 or row[0] == "name" or row[0].endswith(("_mean", "_median", "_stddev", "_cv")):
+        continue
+    best[row[0]] = min(best.get(row[0], float("inf")), float(row[3]))
+print("| pair | regime | baseline ('"$rev"') | current | speed-up |")
+print("|---|---|---:|---:|---:|")
+for solid in ["tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"]:
+    for regime in ["separated", "touching", "deep"]:
+        b, c = best["baseline/%s/%s" % (solid, regime)], best["current/%s/%s" % (solid, regime)]
+        print("| %s | %s | %.0f ns | %.0f ns | %.2fx |" % (solid, regime, b, c, b / c))
+'

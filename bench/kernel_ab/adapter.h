@@ -1,0 +1,22 @@
+// The functions adapter.cpp defines, once per kernel version (namespaces current and baseline).
+#include <Eigen/Geometry>
+
+#include <string>
+
+struct Frame {
+  Eigen::Vector3d x;
+  Eigen::Quaterniond q;
+};
+
+#define KERNEL_FUNCTIONS                                                              \
+  void load(const std::string &library);                                              \
+  double circumradius(int shape);                                                     \
+  /* V, plus grad V and the torques when asked (their first components are added in) */ \
+  double overlap(int shape, const Frame &a, const Frame &b, bool gradients);
+
+namespace current {
+KERNEL_FUNCTIONS
+}
+namespace baseline {
+KERNEL_FUNCTIONS
+}
