@@ -36,6 +36,7 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -54,8 +55,25 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(false)
 {
+}
+
+/* ----------------------------------------------------------------------
+   min_modify subproblem exact|krylov
+------------------------------------------------------------------------- */
+
+int MinPolyhedronNewton::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "subproblem") != 0) return 0;
+  if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify subproblem", error);
+  if (strcmp(arg[1], "exact") == 0)
+    krylov = false;
+  else if (strcmp(arg[1], "krylov") == 0)
+    krylov = true;
+  else
+    error->all(FLERR, "min_modify subproblem {}: unknown solver, expected exact or krylov", arg[1]);
+  return 2;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -91,8 +109,8 @@ void MinPolyhedronNewton::setup_style()
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
   if (comm->me == 0)
-    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {}\n", dmax,
-                   pair->rotates() ? "yes" : "no", ndof);
+    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {}\n", dmax,
+                   pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -174,8 +192,11 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
   double header[4] = {0.0, 0.0, 0.0, 0.0};    // solved, predicted drop, length, saddle
   if (comm->me == 0) {
     if (!model) {
-      model = std::make_unique<PolyGeom::TrustRegionModel>(hessian, gradient, ZERO_MODE_SHIFT * mean_diagonal(),
-                                                           saddle_shift);
+      const double zero_mode_shift = ZERO_MODE_SHIFT * mean_diagonal();
+      if (krylov)
+        model = std::make_unique<PolyGeom::KrylovTrustRegionModel>(hessian, gradient, zero_mode_shift, saddle_shift);
+      else
+        model = std::make_unique<PolyGeom::TrustRegionModel>(hessian, gradient, zero_mode_shift, saddle_shift);
       if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
     }
     if (model->solvable()) {

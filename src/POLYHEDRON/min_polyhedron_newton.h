@@ -37,6 +37,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   void setup_style() override;
   void reset_vectors() override;
   int iterate(int) override;
+  int modify_param(int, char **) override;
 
  private:
   int ndof;                    // 6 per particle, by atom ID
@@ -53,7 +54,8 @@ class MinPolyhedronNewton : public MinPolyhedron {
   std::vector<double> step, triplets;                // step: all dofs, everywhere
   Eigen::VectorXd gradient;                          // rank 0
   Eigen::SparseMatrix<double> hessian;               // rank 0
-  std::unique_ptr<PolyGeom::TrustRegionModel> model;    // rank 0: the factored model of the last Hessian
+  bool krylov;                 // min_modify subproblem krylov: the model in a Krylov space of one factorization
+  std::unique_ptr<PolyGeom::TrustRegionSubproblem> model;    // rank 0: the factored model of the last Hessian
 
   int newton_iterations(int maxiter);
   void gather_gradient();

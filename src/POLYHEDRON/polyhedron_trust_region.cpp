@@ -5,6 +5,7 @@
 
 #include "polyhedron_trust_region.h"
 
+#include <cfloat>
 #include <cmath>
 #include <random>
 #ifdef _OPENMP
@@ -27,6 +28,9 @@ constexpr int SECULAR_ITERATIONS = 30;
 constexpr double CLOSEST_SHIFT_MARGIN = 1.0e-6;
 // a boundary step may be this much longer than the radius
 constexpr double BOUNDARY_SLACK = 1.25;
+// a Krylov vector that keeps less than this of its length after orthogonalization adds nothing
+constexpr double INVARIANT_RATIO = 1.0e-12;
+constexpr int BISECTIONS = 200;
 
 // CHOLMOD (SuiteSparse 5) runs the scatter loops of its supernodal factorization on a hard-coded 4
 // OpenMP threads whatever OMP_NUM_THREADS says; beside other MPI ranks on the same cores that is
@@ -305,6 +309,148 @@ void TrustRegionModel::remember_boundary(double radius, TrustRegionStep &step)
   step.predicted = model_drop(step.p);
   last_boundary_ = step;
   last_radius_ = radius;
+}
+
+/* ---------------------------------------------------------------------- */
+
+KrylovTrustRegionModel::KrylovTrustRegionModel(const Sparse &hessian, const Eigen::VectorXd &gradient,
+                                               double zero_mode_shift, double shift_hint) :
+    h_(hessian), g_(gradient), factor_(hessian), zero_mode_shift_(zero_mode_shift)
+{
+  if (!factor_.finite()) return;
+  shift_ = zero_mode_shift;
+  if (!factor_.factor(shift_)) {
+    // any positive-definite shift will do: up in decades from the last Hessian's
+    indefinite_ = true;
+    const double largest = zero_mode_shift * std::pow(10.0, SHIFT_DECADES);
+    for (shift_ = std::max(shift_hint, 10.0 * zero_mode_shift); !factor_.factor(shift_); shift_ *= 10.0)
+      if (shift_ > largest) return;
+  }
+  solvable_ = true;
+  const Eigen::Index n = g_.size();
+  basis_.resize(n, KRYLOV_MAX);
+  h_basis_.resize(n, KRYLOV_MAX);
+  const double length = g_.norm();
+  if (!(length > 0.0)) return;
+  add_direction(g_ / length);
+  newest_ = basis_.col(0);
+  grow();    // M^-1 g: the Newton step of a positive-definite H
+  // a gradient with no component along the negative curvature (a saddle) never brings it into
+  // the space: inverse iteration on the factored M supplies it
+  if (indefinite_) {
+    double lowest = 0.0;
+    Eigen::VectorXd mode = lowest_mode(h_, factor_, lowest);
+    orthogonalize(mode);
+    const double left = mode.norm();
+    if (left > INVARIANT_RATIO) add_direction(mode / left);
+  }
+}
+
+// v minus its projection on the basis, twice (classical Gram-Schmidt, reorthogonalized)
+void KrylovTrustRegionModel::orthogonalize(Eigen::VectorXd &v) const
+{
+  const auto q = basis_.leftCols(dimension_);
+  for (int pass = 0; pass < 2; pass++) v -= q * (q.transpose() * v);
+}
+
+// a unit vector orthogonal to the basis joins it
+void KrylovTrustRegionModel::add_direction(const Eigen::VectorXd &unit)
+{
+  basis_.col(dimension_) = unit;
+  h_basis_.col(dimension_) = h_ * unit;
+  dimension_++;
+  const auto q = basis_.leftCols(dimension_);
+  const Eigen::MatrixXd t = q.transpose() * h_basis_.leftCols(dimension_);
+  projected_ = 0.5 * (t + t.transpose());
+  projected_gradient_ = q.transpose() * g_;
+  eigen_.compute(projected_);
+}
+
+// the next vector of g's sequence, M^-1 times the last one, orthogonalized against the basis;
+// false when the space is full or invariant (then its steps are exact)
+bool KrylovTrustRegionModel::grow()
+{
+  if (exhausted_ || dimension_ == 0 || dimension_ == KRYLOV_MAX) return false;
+  Eigen::VectorXd v = factor_.solve(newest_);
+  const double before = v.norm();
+  orthogonalize(v);
+  const double after = v.norm();
+  if (!(after > INVARIANT_RATIO * before)) {
+    exhausted_ = true;
+    return false;
+  }
+  newest_ = v / after;
+  add_direction(newest_);
+  return true;
+}
+
+double KrylovTrustRegionModel::model_drop(const Eigen::VectorXd &p) const
+{
+  return -(g_.dot(p) + 0.5 * p.dot(h_ * p));
+}
+
+// the trust-region step of the projected model, in basis coordinates, and its shift: interior
+// where the projection plus the zero-mode shift is positive definite and its Newton step fits,
+// else on the boundary, where |h(mu)| falls monotonically in mu above the lowest eigenvalue's
+// negative (bisection: every evaluation is a sum over the basis)
+Eigen::VectorXd KrylovTrustRegionModel::subspace_step(double radius, double &mu, bool &boundary) const
+{
+  const Eigen::VectorXd &lambda = eigen_.eigenvalues();    // ascending
+  const Eigen::MatrixXd &v = eigen_.eigenvectors();
+  const Eigen::VectorXd c = v.transpose() * projected_gradient_;
+  const int d = (int) lambda.size();
+  // coordinates of -(T + m I)^-1 b along the eigenvectors (none where lambda + m is not positive)
+  auto coordinates = [&](double m) {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(d);
+    for (int i = 0; i < d; i++)
+      if (lambda[i] + m > 0.0) w[i] = -c[i] / (lambda[i] + m);
+    return w;
+  };
+  const double lowest_shift = std::max(zero_mode_shift_, -lambda[0]);
+  boundary = false;
+  mu = lowest_shift;
+  if (lambda[0] + zero_mode_shift_ > 0.0) {
+    const Eigen::VectorXd w = coordinates(mu);
+    if (w.norm() <= radius) return v * w;    // the Newton step
+  } else {
+    // still inside at the smallest shift distinguishable from -lambda_min: the (nearly) hard
+    // case, to the boundary along the lowest mode, whichever way the model prefers
+    Eigen::VectorXd w = coordinates(lowest_shift * (1.0 + 4.0 * DBL_EPSILON));
+    if (w.norm() <= radius) {
+      const double reach = std::sqrt(radius * radius - w.squaredNorm());
+      auto drop = [&](const Eigen::VectorXd &x) { return -(c.dot(x) + 0.5 * x.dot(lambda.cwiseProduct(x))); };
+      Eigen::VectorXd forward = w, backward = w;
+      forward[0] += reach;
+      backward[0] -= reach;
+      boundary = true;
+      return v * (drop(forward) >= drop(backward) ? forward : backward);
+    }
+  }
+  double lower = lowest_shift, upper = lowest_shift + c.norm() / radius;
+  for (int n = 0; n < BISECTIONS && upper - lower > DBL_EPSILON * upper; n++) {
+    const double middle = 0.5 * (lower + upper);
+    (coordinates(middle).norm() <= radius ? upper : lower) = middle;
+  }
+  mu = upper;
+  boundary = true;
+  return v * coordinates(upper);
+}
+
+TrustRegionStep KrylovTrustRegionModel::step(double radius)
+{
+  TrustRegionStep step;
+  step.p = Eigen::VectorXd::Zero(g_.size());
+  if (dimension_ == 0) return step;
+  const double tolerance = KRYLOV_TOLERANCE * g_.norm();
+  for (;;) {
+    const Eigen::VectorXd h = subspace_step(radius, step.shift, step.boundary);
+    const auto q = basis_.leftCols(dimension_);
+    step.p = q * h;
+    const double residual = (h_basis_.leftCols(dimension_) * h + step.shift * step.p + g_).norm();
+    if (residual <= tolerance || !grow()) break;
+  }
+  step.predicted = model_drop(step.p);
+  return step;
 }
 
 }    // namespace PolyGeom

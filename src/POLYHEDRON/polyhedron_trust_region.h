@@ -10,12 +10,21 @@
    lowest eigenvector (a saddle), that eigenvector is added, so a stationary
    point that is not a minimum is left along its negative curvature in a
    few steps, not by the slow growth of a damped Newton step.
+
+   Two ways to solve it: TrustRegionModel, exactly, by Newton's iteration
+   on the shift (one factorization of H + mu I per try); KrylovTrustRegionModel,
+   in the span of g, M^-1 g, M^-2 g, ... for one factored M = H + mu_0 I
+   (a rational Krylov space: it holds the Newton step, the steepest descent
+   and the soft modes that decide the boundary steps), where every radius is
+   a small dense problem; it grows until the full residual of the step is
+   below KRYLOV_TOLERANCE of |g|.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_TRUST_REGION_H
 #define POLYHEDRON_TRUST_REGION_H
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -52,24 +61,37 @@ class ShiftedFactor {
   long factorizations_ = 0;
 };
 
+// What the minimizer asks of a trust-region model of one Hessian and gradient.
+class TrustRegionSubproblem {
+ public:
+  virtual ~TrustRegionSubproblem() = default;
+  virtual bool solvable() const = 0;      // false: no positive-definite shift (H not finite)
+  virtual bool indefinite() const = 0;    // H + zero_mode_shift I is not positive definite
+  // a positive-definite shift within 2x of the smallest, where known without more factorizations
+  virtual bool smallest_shift_known() const = 0;
+  virtual double smallest_shift() = 0;
+  virtual long factorizations() const = 0;
+  virtual TrustRegionStep step(double radius) = 0;    // needs solvable()
+};
+
 // One Hessian and gradient, factored once; steps for any number of radii.
 // zero_mode_shift: a shift below which (H + mu I) counts as singular (exact zero modes, such as a
 // rigid translation of a periodic packing, keep it from being positive definite at mu = 0);
 // shift_hint: where to start looking for the smallest positive-definite shift of an indefinite H
 // (the previous model's shift saves factorizations)
-class TrustRegionModel {
+class TrustRegionModel : public TrustRegionSubproblem {
  public:
   TrustRegionModel(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
                    double zero_mode_shift, double shift_hint = 0.0);
-  bool solvable() const { return solvable_; }        // false: no positive-definite shift (H not finite)
-  bool indefinite() const { return indefinite_; }    // H + zero_mode_shift I is not positive definite
+  bool solvable() const override { return solvable_; }
+  bool indefinite() const override { return indefinite_; }
   // estimate of H's lowest eigenvalue if indefinite, else 0, and the smallest shift making H + mu I
   // positive definite (within 2x): both found on first use (several factorizations)
   double lowest();
-  double smallest_shift();
-  bool smallest_shift_known() const { return bracketed_ && smallest_step_.size(); }
-  long factorizations() const { return factor_.factorizations(); }
-  TrustRegionStep step(double radius);           // needs solvable()
+  double smallest_shift() override;
+  bool smallest_shift_known() const override { return bracketed_ && smallest_step_.size(); }
+  long factorizations() const override { return factor_.factorizations(); }
+  TrustRegionStep step(double radius) override;
 
  private:
   const Eigen::SparseMatrix<double> &h_;
@@ -88,6 +110,45 @@ class TrustRegionModel {
   bool boundary_from_above(double radius, double lower, TrustRegionStep &step);
   void shift_onto_boundary(double radius, TrustRegionStep &step);
   void remember_boundary(double radius, TrustRegionStep &step);
+  double model_drop(const Eigen::VectorXd &p) const;
+};
+
+// The same subproblem in a rational Krylov space of one factored H + mu_0 I (mu_0: the zero-mode
+// shift, or for an indefinite H the first positive-definite one up in decades from the last
+// Hessian's), with H's lowest mode (inverse iteration) added where H is indefinite.
+class KrylovTrustRegionModel : public TrustRegionSubproblem {
+ public:
+  // the step's residual |(H + mu I) p + g| this far below |g| ends the space's growth
+  static constexpr double KRYLOV_TOLERANCE = 1.0e-3;
+  static constexpr int KRYLOV_MAX = 40;    // largest space
+  KrylovTrustRegionModel(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
+                         double zero_mode_shift, double shift_hint = 0.0);
+  bool solvable() const override { return solvable_; }
+  bool indefinite() const override { return indefinite_; }
+  bool smallest_shift_known() const override { return solvable_; }
+  double smallest_shift() override { return shift_; }
+  long factorizations() const override { return factor_.factorizations(); }
+  TrustRegionStep step(double radius) override;
+  int dimension() const { return dimension_; }
+
+ private:
+  const Eigen::SparseMatrix<double> &h_;
+  const Eigen::VectorXd &g_;
+  ShiftedFactor factor_;
+  double zero_mode_shift_;
+  bool solvable_ = false, indefinite_ = false, exhausted_ = false;
+  double shift_ = 0.0;
+  int dimension_ = 0;
+  Eigen::MatrixXd basis_, h_basis_;         // orthonormal columns Q and H Q, KRYLOV_MAX wide
+  Eigen::VectorXd newest_;                  // the last vector of g's Krylov sequence
+  Eigen::MatrixXd projected_;               // Q^T H Q
+  Eigen::VectorXd projected_gradient_;      // Q^T g
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
+
+  void orthogonalize(Eigen::VectorXd &v) const;
+  void add_direction(const Eigen::VectorXd &unit);
+  bool grow();
+  Eigen::VectorXd subspace_step(double radius, double &mu, bool &boundary) const;
   double model_drop(const Eigen::VectorXd &p) const;
 };
 

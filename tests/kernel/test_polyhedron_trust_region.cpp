@@ -56,6 +56,28 @@ double best_sampled_drop(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, dou
   return best;
 }
 
+// a ring of n unit springs shifted down by 0.1 (lowest eigenvalue -0.1), and a smooth gradient
+Eigen::MatrixXd spring_ring(int n)
+{
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; i++) {
+    const int j = (i + 1) % n;
+    h(i, i) += 1.0;
+    h(j, j) += 1.0;
+    h(i, j) -= 1.0;
+    h(j, i) -= 1.0;
+  }
+  h.diagonal().array() -= 0.1;
+  return h;
+}
+
+Eigen::VectorXd ring_gradient(int n)
+{
+  Eigen::VectorXd g(n);
+  for (int i = 0; i < n; i++) g[i] = std::sin(0.05 * i) + 0.01 * std::cos(1.7 * i);
+  return g;
+}
+
 // a boundary solution: radius <= |p| <= 1.25 radius and (H + shift I) p = -g to `tolerance` of |g|
 void expect_boundary_solution(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const TrustRegionStep &step,
                               double radius, double tolerance)
@@ -64,6 +86,30 @@ void expect_boundary_solution(const Eigen::MatrixXd &h, const Eigen::VectorXd &g
   EXPECT_LE(step.p.norm(), 1.25 * radius) << radius;
   const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(h.rows(), h.cols());
   EXPECT_LT((shifted * step.p + g).norm(), tolerance * g.norm()) << radius;
+}
+
+// the hard case: g has no component along the negative-curvature direction, so no shifted
+// Newton step leaves the saddle; a damped Newton step would stay put
+struct SaddleProblem {
+  Eigen::MatrixXd h = Eigen::Vector4d(-2.0, 1.0, 3.0, 5.0).asDiagonal();
+  Eigen::VectorXd g = Eigen::Vector4d(0.0, 1.0e-3, -2.0e-3, 0.0);
+  Eigen::SparseMatrix<double> hs = h.sparseView();
+};
+
+template <class Model> void expect_step_off_the_saddle()
+{
+  const SaddleProblem saddle;
+  const double radius = 0.25;
+  Model model(saddle.hs, saddle.g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  EXPECT_TRUE(model.indefinite());
+  const TrustRegionStep step = model.step(radius);
+  EXPECT_TRUE(step.boundary);
+  EXPECT_NEAR(step.p.norm(), radius, 1.0e-9);
+  EXPECT_GT(std::fabs(step.p[0]), 0.99 * radius);
+  // the model drops by about |lambda_min| radius^2 / 2
+  EXPECT_NEAR(step.predicted, 0.5 * 2.0 * radius * radius, 1.0e-3 * step.predicted);
+  EXPECT_GE(step.predicted, best_sampled_drop(saddle.h, saddle.g, radius, 6));
 }
 
 }    // namespace
@@ -127,24 +173,10 @@ TEST(TrustRegionStep, AnIndefiniteModelIsDescendedAlongItsNegativeCurvature)
 
 TEST(TrustRegionStep, AtASaddleItLeavesAlongTheLowestModeToTheBoundary)
 {
-  // the hard case: g has no component along the negative-curvature direction, so no shifted
-  // Newton step leaves the saddle; a damped Newton step would stay put
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, 4);
-  h.diagonal() << -2.0, 1.0, 3.0, 5.0;
-  Eigen::VectorXd g(4);
-  g << 0.0, 1.0e-3, -2.0e-3, 0.0;
-  const double radius = 0.25;
-  const Eigen::SparseMatrix<double> hs = sparse(h);
-  TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
-  ASSERT_TRUE(model.solvable());
-  const TrustRegionStep step = model.step(radius);
-  EXPECT_TRUE(step.boundary);
-  EXPECT_NEAR(step.p.norm(), radius, 1.0e-9);
-  EXPECT_GT(std::fabs(step.p[0]), 0.99 * radius);
+  expect_step_off_the_saddle<TrustRegionModel>();
+  const SaddleProblem saddle;
+  TrustRegionModel model(saddle.hs, saddle.g, ZERO_MODE_SHIFT);
   EXPECT_NEAR(model.lowest(), -2.0, 1.0e-6);
-  // the model drops by about |lambda_min| radius^2 / 2
-  EXPECT_NEAR(step.predicted, 0.5 * 2.0 * radius * radius, 1.0e-3 * step.predicted);
-  EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 6));
 }
 
 TEST(TrustRegionStep, ExactZeroModesDoNotTurnRoundingIntoLongSteps)
@@ -190,17 +222,8 @@ TEST(TrustRegionStep, LargeHessiansTakeTheSupernodalPathToTheSameStep)
   // which CHOLMOD's supernodal factorization replaces the simplicial one
   const int n = 360;
   ASSERT_GE(n, PolyGeom::ShiftedFactor::SUPERNODAL_ROWS);
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; i++) {
-    const int j = (i + 1) % n;
-    h(i, i) += 1.0;
-    h(j, j) += 1.0;
-    h(i, j) -= 1.0;
-    h(j, i) -= 1.0;
-  }
-  h.diagonal().array() -= 0.1;
-  Eigen::VectorXd g(n);
-  for (int i = 0; i < n; i++) g[i] = std::sin(0.05 * i) + 0.01 * std::cos(1.7 * i);
+  const Eigen::MatrixXd h = spring_ring(n);
+  const Eigen::VectorXd g = ring_gradient(n);
   const Eigen::SparseMatrix<double> hs = sparse(h);
   TrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
   ASSERT_TRUE(model.solvable());
@@ -250,4 +273,108 @@ TEST(TrustRegionStep, AnIndefiniteBoundaryStepNeedsNoBracketOfTheSmallestShift)
     EXPECT_NEAR(step.predicted, reference.predicted, 0.1 * reference.predicted) << radius;
     EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 10)) << radius;
   }
+}
+
+/* ---------------- the same subproblem in a Krylov space of one factorization ---------------- */
+
+namespace {
+
+// the global minimizer of the model over the ball is characterized by (H + mu I) p = -g with
+// H + mu I positive semidefinite and mu (radius - |p|) = 0 (More and Sorensen)
+void expect_global_solution(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, double lowest,
+                            const TrustRegionStep &step, double radius, double zero_mode_shift)
+{
+  EXPECT_LE(step.p.norm(), radius * (1.0 + 1e-9)) << radius;
+  EXPECT_GE(step.shift, -lowest - 1e-9 * std::fabs(lowest)) << radius;
+  const Eigen::MatrixXd shifted = h + step.shift * Eigen::MatrixXd::Identity(h.rows(), h.cols());
+  EXPECT_LE((shifted * step.p + g).norm(), PolyGeom::KrylovTrustRegionModel::KRYLOV_TOLERANCE * g.norm() * 1.0001)
+      << radius;
+  if (step.shift > 10.0 * zero_mode_shift) EXPECT_NEAR(step.p.norm(), radius, 1e-9 * radius);
+  EXPECT_NEAR(step.predicted, model_drop(h, g, step.p), 1e-12 * std::fabs(step.predicted));
+}
+
+}    // namespace
+
+TEST(KrylovTrustRegionStep, MeetsTheGlobalOptimalityConditionsOnEveryKindOfModel)
+{
+  // positive definite and ill-conditioned, indefinite, singular: for each, radii from far inside
+  // the Newton step to far beyond it
+  std::vector<Eigen::VectorXd> spectra(3, Eigen::VectorXd(8));
+  spectra[0] << 1.0e-4, 1.0e-3, 1.0e-2, 0.1, 1.0, 3.0, 30.0, 100.0;
+  spectra[1] << -0.2, -1.0e-3, 1.0e-6, 0.05, 0.5, 2.0, 9.0, 60.0;
+  spectra[2] << 0.0, 1.0e-5, 0.02, 0.3, 1.0, 1.0, 8.0, 50.0;
+  for (std::size_t c = 0; c < spectra.size(); c++) {
+    const Eigen::MatrixXd h = with_spectrum(spectra[c], 20 + (unsigned) c);
+    const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(8, -0.4, 0.5);
+    const Eigen::SparseMatrix<double> hs = sparse(h);
+    PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+    ASSERT_TRUE(model.solvable()) << c;
+    if (c < 2) EXPECT_EQ(model.indefinite(), c == 1) << c;
+    for (double radius : {1.0e-3, 0.05, 0.5, 3.0, 100.0, 0.01}) {
+      const TrustRegionStep step = model.step(radius);
+      expect_global_solution(h, g, spectra[c].minCoeff(), step, radius, ZERO_MODE_SHIFT);
+      EXPECT_GE(step.predicted, best_sampled_drop(h, g, radius, 30 + (unsigned) c)) << c << " " << radius;
+    }
+  }
+}
+
+TEST(KrylovTrustRegionStep, APositiveDefiniteModelIsFactoredOnceForAllRadii)
+{
+  Eigen::VectorXd spectrum(6);
+  spectrum << 1.0e-3, 0.01, 0.1, 1.0, 4.0, 30.0;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 7);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(6, 0.3, -0.2);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  PolyGeom::KrylovTrustRegionModel krylov(hs, g, ZERO_MODE_SHIFT);
+  TrustRegionModel exact(hs, g, ZERO_MODE_SHIFT);
+  for (double radius : {1.0, 0.3, 0.05, 0.01, 0.4, 3.0, 0.02, 1.0e3}) {
+    const TrustRegionStep step = krylov.step(radius), reference = exact.step(radius);
+    // the exact model's boundary steps may be up to 25% longer than the radius
+    EXPECT_GE(step.predicted, 0.999 * model_drop(h, g, reference.p * std::min(1.0, radius / reference.p.norm())))
+        << radius;
+  }
+  EXPECT_EQ(krylov.factorizations(), 1);
+  EXPECT_GT(exact.factorizations(), 5);
+  // the Newton step of a far radius is exact
+  const Eigen::VectorXd newton = -h.ldlt().solve(g);
+  EXPECT_LT((krylov.step(1.0e3).p - newton).norm(), 1e-9 * newton.norm());
+}
+
+TEST(KrylovTrustRegionStep, AtASaddleItLeavesAlongTheLowestModeToTheBoundary)
+{
+  expect_step_off_the_saddle<PolyGeom::KrylovTrustRegionModel>();
+}
+
+TEST(KrylovTrustRegionStep, LargeHessiansTakeTheSupernodalPathToTheSameStep)
+{
+  // the ring of 360 springs shifted down by 0.1 of the exact model's test
+  const int n = 360;
+  const Eigen::MatrixXd h = spring_ring(n);
+  const Eigen::VectorXd g = ring_gradient(n);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  TrustRegionModel exact(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  const long factored = model.factorizations();
+  for (double radius : {0.5, 5.0, 0.05}) {
+    const TrustRegionStep step = model.step(radius), reference = exact.step(radius);
+    expect_global_solution(h, g, -0.1, step, radius, ZERO_MODE_SHIFT);
+    EXPECT_GE(step.predicted, 0.99 * model_drop(h, g, reference.p * std::min(1.0, radius / reference.p.norm())));
+  }
+  // the shift's search in decades (from no hint), then no factorization for any radius
+  EXPECT_LE(factored, 14);
+  EXPECT_EQ(model.factorizations(), factored);
+  // with the last Hessian's shift as the hint: two (the zero-mode shift is tried first)
+  PolyGeom::KrylovTrustRegionModel hinted(hs, g, ZERO_MODE_SHIFT, model.smallest_shift());
+  EXPECT_EQ(hinted.factorizations(), 2);
+}
+
+TEST(KrylovTrustRegionStep, NonFiniteHessiansAreNotSolved)
+{
+  Eigen::MatrixXd h = Eigen::MatrixXd::Identity(3, 3);
+  h(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  const Eigen::VectorXd g = Eigen::VectorXd::Ones(3);
+  PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
+  EXPECT_FALSE(model.solvable());
 }

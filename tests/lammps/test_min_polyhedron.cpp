@@ -11,18 +11,30 @@
 
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <cmath>
 
 using ::testing::HasSubstr;
 
 namespace {
 
-const char *STYLES[] = {"polyhedron/newton", "polyhedron/fire"};
+// "polyhedron/newton krylov": polyhedron/newton with min_modify subproblem krylov
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton krylov", "polyhedron/fire"};
 
 }    // namespace
 
 class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<const char *> {
  protected:
+  bool newton() const { return std::string(GetParam()).rfind("polyhedron/newton", 0) == 0; }
+
+  void min_style()
+  {
+    const std::string style = GetParam();
+    const bool krylov = style == "polyhedron/newton krylov";
+    command("min_style " + (krylov ? std::string("polyhedron/newton") : style));
+    if (krylov) command("min_modify subproblem krylov");
+  }
+
   void cubes_in_box(double side)
   {
     command("units lj");
@@ -38,7 +50,7 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
     command("pair_coeff * * 1.0");
     command("thermo_modify norm no");
     command("timestep 0.1");
-    command(std::string("min_style ") + GetParam());
+    min_style();
   }
 
   // simple cubic crystal of aligned unit cubes with the given spacing, n^3 of them
@@ -92,7 +104,7 @@ TEST_P(MinPolyhedron, RotatedCubeBetweenHeldNeighboursTurnsIntoTheGap)
   command("fix hold held setforce 0.0 0.0 0.0");
   cube_pair_style();
   ASSERT_GT(energy(), 1e-4);
-  if (std::string(GetParam()) == "polyhedron/newton") {
+  if (newton()) {
     // its steps come from the pair Hessian, which knows nothing of the held neighbours
     EXPECT_THAT(error_of("minimize 0 1e-10 1000 1000"), HasSubstr("cannot honour fix hold (setforce)"));
     return;
@@ -158,7 +170,7 @@ TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
   command("pair_style polyhedron/overlap 2.0 rotate no");
   command("pair_coeff * * 1.0");
   command("timestep 0.1");
-  command(std::string("min_style ") + GetParam());
+  min_style();
   std::vector<std::array<double, 4>> before;
   for (int t = 1; t <= 8; t++) before.push_back({q_of(t)[0], q_of(t)[1], q_of(t)[2], q_of(t)[3]});
   const double start = energy();
@@ -173,7 +185,7 @@ TEST_P(MinPolyhedron, Refusals)
   cubes_in_box(10.0);
   command("create_atoms 1 single 5.0 5.0 5.0");
   command("create_atoms 1 single 5.9 5.0 5.0");
-  command(std::string("min_style ") + GetParam());
+  min_style();
   command("pair_style zero 3.0");
   command("pair_coeff * *");
   EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("pair_style polyhedron/overlap"));
@@ -181,7 +193,9 @@ TEST_P(MinPolyhedron, Refusals)
   command("min_modify norm max");
   EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("min_modify norm two"));
   command("min_modify norm two");
-  if (std::string(GetParam()) == "polyhedron/newton") {
+  if (newton()) {
+    EXPECT_THAT(error_of("min_modify subproblem lanczos"), HasSubstr("min_modify subproblem lanczos: unknown solver"));
+    EXPECT_THAT(error_of("min_modify subproblem"), HasSubstr("min_modify subproblem"));
     command("fix hold all setforce 0.0 0.0 0.0");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("cannot honour fix hold (setforce)"));
     command("unfix hold");
@@ -197,5 +211,7 @@ TEST_P(MinPolyhedron, Refusals)
 
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES),
                          [](const ::testing::TestParamInfo<const char *> &info) {
-                           return std::string(info.param).substr(11);
+                           std::string name = std::string(info.param).substr(11);
+                           std::replace(name.begin(), name.end(), ' ', '_');
+                           return name;
                          });
