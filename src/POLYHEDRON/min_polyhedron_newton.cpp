@@ -43,8 +43,10 @@ using namespace LAMMPS_NS;
 // energy changes this small relative to the energy are rounding, not a trend (near jamming the
 // overlap volumes' rounding reaches a few 1e-12 of the energy)
 static constexpr double ENERGY_RESOLUTION = 1.0e-11;
-// accepted steps in a row below the energy's resolution that must at least halve the residual
+// accepted steps in a row that must at least halve the residual or lower the energy by STALL_DROP
+// of itself
 static constexpr int STALL_STEPS = 200;
+static constexpr double STALL_DROP = 1.0e-5;
 // relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
 // rigid translation of the packing)
 static constexpr double ZERO_MODE_SHIFT = 1.0e-10;
@@ -377,8 +379,8 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
   hessian_current = false;
   double last_before = ecurrent, last_after = ecurrent;    // energies around the last accepted step
   double residual = relative_residual();                    // of the current state
-  int unresolved = 0;                  // accepted steps in a row that changed the energy below its resolution
-  double residual_unresolved = 0.0;    // the residual before the first of them
+  int window = 0;                                      // accepted steps since the window began
+  double energy_window = ecurrent, residual_window = residual;    // where it began
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     const bigint ntimestep = ++update->ntimestep;
@@ -391,7 +393,7 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
       gather_hessian();
     }
     hessian_current = false;
-    bool accepted = false, extendable = false, accepted_resolved = false;
+    bool accepted = false, extendable = false;
     double accepted_length = 0.0;
     double residual_after = residual_before;
     while (!accepted) {
@@ -404,7 +406,6 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
       const double drop = before - ecurrent;
       const bool resolved = fabs(drop) > ENERGY_RESOLUTION * fabs(before);
       accepted = resolved ? drop > 0.0 : residual_after < residual_before;
-      accepted_resolved = accepted && resolved;
       extendable = accepted && resolved && length > 0.9 * radius;
       accepted_length = length;
       if (resolved)
@@ -434,17 +435,17 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     residual = residual_after;
     floor_estimate = precision_floor();
     if (converged(before, ecurrent, residual_after, floor_estimate) && !at_saddle()) return converged_code();
-    // steps accepted on the residual alone that do not halve it in STALL_STEPS tries crawl on a
-    // floor the precision estimate misses (seen on a 25-cube state near E = 5e-11): stop, not in
-    // equilibrium, instead of crawling for hours
-    if (accepted_resolved) {
-      unresolved = 0;
-    } else {
-      if (unresolved == 0) residual_unresolved = residual_before;
-      if (++unresolved == STALL_STEPS) {
-        if (residual_after > 0.5 * residual_unresolved) return TRSMALL;
-        unresolved = 0;
-      }
+    // STALL_STEPS accepted steps that neither halve the residual nor lower the energy by STALL_DROP
+    // of itself crawl on a floor the precision estimate misses (a 25-cube state near E = 5e-11:
+    // steps below the energy's resolution; an N = 400 tetrahedron state at E = 1.3e-9: 4e-8 of E
+    // per step, the residual alternating between two values, 0.08 s a step for over 40 minutes):
+    // stop, not in equilibrium
+    if (++window == STALL_STEPS) {
+      if (residual_after > 0.5 * residual_window && energy_window - ecurrent < STALL_DROP * fabs(energy_window))
+        return TRSMALL;
+      window = 0;
+      energy_window = ecurrent;
+      residual_window = residual_after;
     }
     const int stop = finish_step(ntimestep);
     if (stop != KEEP_GOING) return stop;
