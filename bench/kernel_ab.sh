@@ -25,18 +25,4 @@ build_kernel baseline "$work/baseline"
 g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
 g++ "$work"/*.o -lbenchmark -lpthread -o "$work/ab_bench"
 "$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time=0.1 --benchmark_enable_random_interleaving=true \
-  --benchmark_format=csv 2>/dev/null |
-  /usr/bin/python3 -c '
-import csv, sys
-best = {}
-for row in csv.reader(sys.stdin):
-    if len(row) < 4 or row[0] == "name" or row[0].endswith(("_mean", "_median", "_stddev", "_cv")):
-        continue
-    best[row[0]] = min(best.get(row[0], float("inf")), float(row[3]))
-print("| pair | regime | baseline ('"$rev"') | current | speed-up |")
-print("|---|---|---:|---:|---:|")
-for solid in ["tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"]:
-    for regime in ["separated", "touching", "deep"]:
-        b, c = best["baseline/%s/%s" % (solid, regime)], best["current/%s/%s" % (solid, regime)]
-        print("| %s | %s | %.0f ns | %.0f ns | %.2fx |" % (solid, regime, b, c, b / c))
-'
+  --benchmark_format=csv 2>/dev/null | /usr/bin/python3 "$repo/bench/floor_table.py" --ab "$rev"

@@ -207,7 +207,7 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
       const double largest = p.cwiseAbs().maxCoeff();
       if (largest > dmax) p *= dmax / largest;
       header[0] = 1.0;
-      header[1] = -(gradient.dot(p) + 0.5 * p.dot(hessian * p));
+      header[1] = PolyGeom::model_drop(hessian, gradient, p);    // of the step as capped
       // in the units of Min's energies, which follow thermo_modify norm
       if (output->thermo->normflag) header[1] /= (double) atom->natoms;
       header[2] = p.norm();

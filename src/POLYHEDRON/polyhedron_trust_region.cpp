@@ -149,6 +149,11 @@ Eigen::VectorXd ShiftedFactor::solve(const Eigen::VectorXd &b) const
   return ldlt_.solve(b);
 }
 
+double model_drop(const Sparse &hessian, const Eigen::VectorXd &gradient, const Eigen::VectorXd &p)
+{
+  return -(gradient.dot(p) + 0.5 * p.dot(hessian * p));
+}
+
 bool has_negative_curvature(const Sparse &hessian, double below)
 {
   ShiftedFactor factor(hessian);
@@ -205,11 +210,6 @@ double TrustRegionModel::smallest_shift()
 {
   bracket_smallest_shift();
   return smallest_shift_;
-}
-
-double TrustRegionModel::model_drop(const Eigen::VectorXd &p) const
-{
-  return -(g_.dot(p) + 0.5 * p.dot(h_ * p));
 }
 
 // p on the boundary: Newton's iteration on 1/|p(mu)| - 1/radius, which from a mu with |p| > radius
@@ -297,16 +297,16 @@ TrustRegionStep TrustRegionModel::step(double radius)
     const double root = std::sqrt(along * along + radius * radius - step.p.squaredNorm());
     const Eigen::VectorXd forward = step.p + (-along + root) * lowest_mode_;
     const Eigen::VectorXd backward = step.p + (-along - root) * lowest_mode_;
-    step.p = model_drop(forward) >= model_drop(backward) ? forward : backward;
+    step.p = model_drop(h_, g_, forward) >= model_drop(h_, g_, backward) ? forward : backward;
     step.boundary = true;
   }
-  step.predicted = model_drop(step.p);
+  step.predicted = model_drop(h_, g_, step.p);
   return step;
 }
 
 void TrustRegionModel::remember_boundary(double radius, TrustRegionStep &step)
 {
-  step.predicted = model_drop(step.p);
+  step.predicted = model_drop(h_, g_, step.p);
   last_boundary_ = step;
   last_radius_ = radius;
 }
@@ -384,11 +384,6 @@ bool KrylovTrustRegionModel::grow()
   return true;
 }
 
-double KrylovTrustRegionModel::model_drop(const Eigen::VectorXd &p) const
-{
-  return -(g_.dot(p) + 0.5 * p.dot(h_ * p));
-}
-
 // the trust-region step of the projected model, in basis coordinates, and its shift: interior
 // where the projection plus the zero-mode shift is positive definite and its Newton step fits,
 // else on the boundary, where |h(mu)| falls monotonically in mu above the lowest eigenvalue's
@@ -449,7 +444,7 @@ TrustRegionStep KrylovTrustRegionModel::step(double radius)
     const double residual = (h_basis_.leftCols(dimension_) * h + step.shift * step.p + g_).norm();
     if (residual <= tolerance || !grow()) break;
   }
-  step.predicted = model_drop(step.p);
+  step.predicted = model_drop(h_, g_, step.p);
   return step;
 }
 

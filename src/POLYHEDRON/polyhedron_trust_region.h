@@ -110,7 +110,6 @@ class TrustRegionModel : public TrustRegionSubproblem {
   bool boundary_from_above(double radius, double lower, TrustRegionStep &step);
   void shift_onto_boundary(double radius, TrustRegionStep &step);
   void remember_boundary(double radius, TrustRegionStep &step);
-  double model_drop(const Eigen::VectorXd &p) const;
 };
 
 // The same subproblem in a rational Krylov space of one factored H + mu_0 I (mu_0: the zero-mode
@@ -149,8 +148,11 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
   void add_direction(const Eigen::VectorXd &unit);
   bool grow();
   Eigen::VectorXd subspace_step(double radius, double &mu, bool &boundary) const;
-  double model_drop(const Eigen::VectorXd &p) const;
 };
+
+// -m(p) = -(g.p + p.H.p / 2): the energy drop the quadratic model predicts for step p
+double model_drop(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
+                  const Eigen::VectorXd &p);
 
 bool has_negative_curvature(const Eigen::SparseMatrix<double> &hessian, double below);
 
