@@ -83,6 +83,10 @@ FixJam::FixJam(LAMMPS *lmp, int narg, char **arg) :
       if (par.backoff != 0.0 && !(par.backoff > 1.0))
         error->all(FLERR, "Fix jam: backoff must be 0 (never) or a factor > 1, not {}", value);
     }
+    else if (strcmp(key, "unrelaxed") == 0) {
+      par.unrelaxed = utils::inumeric(FLERR, value, false, lmp);
+      if (par.unrelaxed < 0) error->all(FLERR, "Fix jam: unrelaxed must be 0 (never) or a number of states, not {}", value);
+    }
     else if (strcmp(key, "maxiter") == 0) maxiter = (int) positive("maxiter");
     else if (strcmp(key, "maxeval") == 0) maxeval = (int) positive("maxeval");
     else if (strcmp(key, "file") == 0) file = value;
@@ -297,9 +301,9 @@ void FixJam::write_results() const
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
                      "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "
-                     "\"backoff\": {}, \"backoffs\": {}, \"reconsolidations\": {}, \"modulus\": {}}},\n",
+                     "\"backoff\": {}, \"backoffs\": {}, \"unrelaxed\": {}, \"reconsolidations\": {}, \"modulus\": {}}},\n",
                      par.target, par.strain, par.gamma, par.exponent, par.floor, etol(PolyGeom::JamStage::CONSOLIDATE),
-                     etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs(),
+                     etol(PolyGeom::JamStage::EXPAND), relative_ftol(), par.backoff, protocol.backoffs(), par.unrelaxed,
                      protocol.reconsolidations(), modulus ? "true" : "false");
   out << fmt::format("  \"steps\": {}\n}}\n", protocol.steps());
 }
@@ -324,6 +328,23 @@ double FixJam::relative_ftol() const
 bool FixJam::in_equilibrium(const JamRecord &r) const
 {
   return r.stop == Min::ZEROFORCE || r.residual < MAX(relative_ftol(), r.residual_floor);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixJam::unrelaxed_run(const JamRecord &r) const
+{
+  auto unrelaxed = [&](const JamRecord &s) {
+    return !in_equilibrium(s) && s.energy >= protocol.parameters().floor;
+  };
+  if (protocol.stage() != PolyGeom::JamStage::EXPAND || !unrelaxed(r)) return 0;
+  int run = 1;
+  for (auto k = history.rbegin(); k != history.rend() && k->stage == (int) PolyGeom::JamStage::EXPAND; ++k) {
+    if (k->undone) continue;    // a step taken back says nothing about relaxing
+    if (!unrelaxed(*k)) break;
+    run++;
+  }
+  return run;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -70,6 +70,9 @@ class FixJam : public Fix {
   double relative_ftol() const;
   // residual below relative_ftol() (or below what double precision allows), or no force at all
   bool in_equilibrium(const JamRecord &r) const;
+  // expansion states in a row, ending with r (not yet in the history), out of equilibrium above
+  // the floor: what JamProtocol::observe ends the expansion on
+  int unrelaxed_run(const JamRecord &r) const;
   // fits over the equilibrium expansion states; Z_J from Z without rattlers if backbone
   PolyGeom::JammingFit fit(bool backbone = false) const;
 

@@ -84,7 +84,8 @@ void Jam::command(int narg, char **arg)
                  "jam: consolidation compressed the box to phi = {:.6g} > 2 without reaching the target "
                  "energy (mean energy {:.6g}, target {:.6g}); lower fix jam's target (or the pair style's m)",
                  record.phi, record.energy, fix->protocol.parameters().target);
-    fix->protocol.observe(record.energy, record.z[0] > 0.0);
+    const int unrelaxed = fix->unrelaxed_run(record);
+    fix->protocol.observe(record.energy, record.z[0] > 0.0, unrelaxed);
     record.undone = fix->protocol.backoffs() > backoffs;
     fix->strained = false;
     const bool expansion_branch = before == JamStage::EXPAND || fix->protocol.stage() == JamStage::EXPAND;
@@ -103,6 +104,11 @@ void Jam::command(int narg, char **arg)
                      record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
                      record.residual, record.stop_name(), record.undone ? " (E fell too far: step undone)" : "",
                      fix->protocol.pending_strain());
+    if (fix->protocol.stage() == JamStage::DONE && unrelaxed >= fix->protocol.parameters().unrelaxed &&
+        unrelaxed > 0 && comm->me == 0)
+      utils::logmesg(lmp, "jam: the expansion ends: {} states in a row out of equilibrium above the floor "
+                     "(fix jam unrelaxed {}); the fits use the states before them\n", unrelaxed,
+                     fix->protocol.parameters().unrelaxed);
   }
   remove_helpers();
   if (fix->protocol.stage() == JamStage::DONE) {

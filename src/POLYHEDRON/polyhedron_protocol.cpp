@@ -36,7 +36,7 @@ int JamProtocol::backoffs() const
   return (int) std::lround(-std::log2(scale_));
 }
 
-void JamProtocol::observe(double energy, bool has_contacts)
+void JamProtocol::observe(double energy, bool has_contacts, int unrelaxed_run)
 {
   ++steps_;
   ++stage_steps_;
@@ -89,7 +89,8 @@ void JamProtocol::observe(double energy, bool has_contacts)
       return;
     }
     last_energy_ = energy;
-    if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps) {
+    const bool relaxation_wall = par_.unrelaxed > 0 && unrelaxed_run >= par_.unrelaxed;
+    if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps || relaxation_wall) {
       stage_ = JamStage::DONE;
       pending_ = 0.0;
     } else {

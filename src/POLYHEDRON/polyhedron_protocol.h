@@ -9,7 +9,10 @@
    E_t/4 <= E <= E_t, or expand by -3/4 eps and continue with eps/4 (a start
    above E_t, which the paper's rule cannot undo, first expands by whole -eps).
    Expansion: strain gamma E^(1/(3m)) per step until E < floor, no contacts
-   are left, or the step limit. Where one step drops E by more than the
+   are left, the step limit, or a number of states in a row that the
+   minimizer could not bring to equilibrium (near the threshold, face-face
+   contacts 1e-6 deep beside vertex-face contacts a thousand times deeper
+   make relaxation crawl; the paper meets the same limit, App. D). Where one step drops E by more than the
    back-off factor (an ordered packing can fall from E ~ 1e-5 to 1e-20 in
    one step, leaving too few states to fit), the step is undone and all
    later expansion strains are halved, at most 10 times. If the packing
@@ -34,6 +37,7 @@ struct JamParameters {
   double floor = 1.0e-14;      // expansion ends below this mean energy
   int max_steps = 2000;        // strain steps per stage
   double backoff = 100.0;      // an expansion step lowering E by more than this is undone (0: never)
+  int unrelaxed = 2;           // expansion states in a row out of equilibrium that end it (0: never)
 };
 
 enum class JamStage { CONSOLIDATE = 0, EXPAND = 1, DONE = 2 };
@@ -56,8 +60,10 @@ class JamProtocol {
   int backoffs() const;    // expansion steps undone so far
   int reconsolidations() const { return reconsolidations_; }
 
-  // The relaxation after the pending strain ended at mean energy `energy`.
-  void observe(double energy, bool has_contacts);
+  // The relaxation after the pending strain ended at mean energy `energy`; unrelaxed_run counts
+  // the expansion states in a row, this one included, that it left out of equilibrium above the
+  // floor (0: this one is in equilibrium).
+  void observe(double energy, bool has_contacts, int unrelaxed_run = 0);
 
   std::vector<double> state() const;
   void restore(const std::vector<double> &state);

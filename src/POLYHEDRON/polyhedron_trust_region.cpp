@@ -330,6 +330,8 @@ KrylovTrustRegionModel::KrylovTrustRegionModel(const Sparse &hessian, const Eige
   const Eigen::Index n = g_.size();
   basis_.resize(n, KRYLOV_MAX);
   h_basis_.resize(n, KRYLOV_MAX);
+  projected_.setZero(KRYLOV_MAX, KRYLOV_MAX);
+  projected_gradient_.setZero(KRYLOV_MAX);
   const double length = g_.norm();
   if (!(length > 0.0)) return;
   add_direction(g_ / length);
@@ -353,17 +355,19 @@ void KrylovTrustRegionModel::orthogonalize(Eigen::VectorXd &v) const
   for (int pass = 0; pass < 2; pass++) v -= q * (q.transpose() * v);
 }
 
-// a unit vector orthogonal to the basis joins it
+// a unit vector orthogonal to the basis joins it: one new row and column of Q^T H Q (rebuilding
+// the whole projection at every size cost O(n d^3) per model, a third of a 2400-dof step)
 void KrylovTrustRegionModel::add_direction(const Eigen::VectorXd &unit)
 {
-  basis_.col(dimension_) = unit;
-  h_basis_.col(dimension_) = h_ * unit;
-  dimension_++;
-  const auto q = basis_.leftCols(dimension_);
-  const Eigen::MatrixXd t = q.transpose() * h_basis_.leftCols(dimension_);
-  projected_ = 0.5 * (t + t.transpose());
-  projected_gradient_ = q.transpose() * g_;
-  eigen_.compute(projected_);
+  const int d = dimension_;
+  basis_.col(d) = unit;
+  h_basis_.col(d) = h_ * unit;
+  const Eigen::VectorXd column = basis_.leftCols(d + 1).transpose() * h_basis_.col(d);
+  projected_.col(d).head(d + 1) = column;
+  projected_.row(d).head(d + 1) = column.transpose();
+  projected_gradient_[d] = unit.dot(g_);
+  dimension_ = d + 1;
+  eigen_.compute(projected_.topLeftCorner(dimension_, dimension_));
 }
 
 // the next vector of g's sequence, M^-1 times the last one, orthogonalized against the basis;
@@ -392,7 +396,7 @@ Eigen::VectorXd KrylovTrustRegionModel::subspace_step(double radius, double &mu,
 {
   const Eigen::VectorXd &lambda = eigen_.eigenvalues();    // ascending
   const Eigen::MatrixXd &v = eigen_.eigenvectors();
-  const Eigen::VectorXd c = v.transpose() * projected_gradient_;
+  const Eigen::VectorXd c = v.transpose() * projected_gradient_.head(dimension_);
   const int d = (int) lambda.size();
   // coordinates of -(T + m I)^-1 b along the eigenvectors (none where lambda + m is not positive)
   auto coordinates = [&](double m) {

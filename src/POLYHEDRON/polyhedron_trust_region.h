@@ -140,8 +140,8 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
   int dimension_ = 0;
   Eigen::MatrixXd basis_, h_basis_;         // orthonormal columns Q and H Q, KRYLOV_MAX wide
   Eigen::VectorXd newest_;                  // the last vector of g's Krylov sequence
-  Eigen::MatrixXd projected_;               // Q^T H Q
-  Eigen::VectorXd projected_gradient_;      // Q^T g
+  Eigen::MatrixXd projected_;               // Q^T H Q in its top left dimension_ x dimension_ block
+  Eigen::VectorXd projected_gradient_;      // Q^T g in its first dimension_ entries
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
 
   void orthogonalize(Eigen::VectorXd &v) const;

@@ -173,3 +173,25 @@ TEST(PolyhedronProtocol, TheOvershootEnergySurvivesTheStateRoundTrip)
   JamProtocol c(par);
   EXPECT_NO_THROW(c.restore(old));
 }
+
+TEST(PolyhedronProtocol, ExpansionEndsAfterTheGivenNumberOfUnrelaxedStatesInARow)
+{
+  for (int limit : {0, 1, 3}) {
+    JamParameters par;
+    par.unrelaxed = limit;
+    JamProtocol protocol(par);
+    protocol.observe(0.5 * par.target, true);    // consolidated: expansion begins
+    ASSERT_EQ(protocol.stage(), JamStage::EXPAND);
+    double e = 0.5 * par.target;
+    if (limit != 1) {
+      // one unrelaxed state, then a relaxed one: the run starts again
+      protocol.observe(e *= 0.5, true, 1);
+      protocol.observe(e *= 0.5, true, 0);
+    }
+    for (int run = 1; run <= 5 && protocol.stage() == JamStage::EXPAND; run++) {
+      protocol.observe(e *= 0.5, true, run);
+      EXPECT_EQ(protocol.stage() == JamStage::DONE, limit > 0 && run >= limit) << "limit " << limit << " run " << run;
+    }
+    EXPECT_EQ(protocol.stage() == JamStage::DONE, limit > 0) << "limit " << limit;
+  }
+}

@@ -181,6 +181,7 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   EXPECT_THAT(error_of("fix p all jam restart 5"), HasSubstr("restart needs N and a file name"));
   EXPECT_THAT(error_of("fix p all jam restart 0 jam.restart"), HasSubstr("restart N must be a positive integer"));
   EXPECT_THAT(error_of("fix p all jam modulus maybe"), HasSubstr("maybe"));
+  EXPECT_THAT(error_of("fix p all jam unrelaxed -1"), HasSubstr("unrelaxed must be 0 (never) or a number of states, not -1"));
   command("fix sheared all jam modulus yes");
   command("min_style cg");
   EXPECT_THAT(error_of("jam sheared"), HasSubstr("modulus yes relaxes the sheared states to the relative residual"));
@@ -215,6 +216,36 @@ TEST_F(FixJamTest, BackingOffGathersTheStatesThePapersProtocolCannot)
   EXPECT_GT(fit.phi_j_ci95, 0.0);
   EXPECT_LT(fit.phi_j_ci95, 1e-2);
   EXPECT_TRUE(fit.energy.valid());
+}
+
+TEST_F(FixJamTest, ExpansionStatesThatCannotBeRelaxedEndTheExpansion)
+{
+  // 3 Newton iterations per relaxation: consolidation still lands in the target band (it asks
+  // for energies only), but the states from the consolidated one on stop out of equilibrium, and
+  // the second in a row ends the expansion; none of them is fitted
+  random_cubes(8);
+  command("log wall.log");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 maxiter 3 file wall");
+  command("jam protocol");
+  command("log none");
+  const auto &history = jam_fix()->history;
+  ASSERT_TRUE(jam_fix()->protocol.consolidated());
+  ASSERT_EQ(jam_fix()->protocol.stage(), JamStage::DONE);
+  std::vector<const LAMMPS_NS::JamRecord *> expanded;
+  for (const auto &r : history)
+    if (r.stage == (int) JamStage::EXPAND && !r.undone) expanded.push_back(&r);
+  ASSERT_EQ(expanded.size(), 2u);
+  for (const auto *r : expanded) {
+    EXPECT_FALSE(jam_fix()->in_equilibrium(*r)) << "step " << r->step;
+    EXPECT_GE(r->energy, 1e-10);
+  }
+  EXPECT_FALSE(jam_fix()->fit().threshold.valid());
+  std::ifstream log("wall.log"), json("wall.json");
+  std::stringstream logged, text;
+  logged << log.rdbuf();
+  text << json.rdbuf();
+  EXPECT_THAT(logged.str(), HasSubstr("the expansion ends: 2 states in a row out of equilibrium above the floor"));
+  EXPECT_THAT(text.str(), HasSubstr("\"unrelaxed\": 2"));
 }
 
 TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
