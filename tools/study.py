@@ -35,13 +35,15 @@ LMP = os.path.join(REPO, "build", "lmp")
 INPUT = os.path.join(REPO, "tools", "study", "in.study")
 
 
-def start(shape, n, target, k, library="platonic.poly", settings=None):
+def start(shape, n, target, k, library="platonic.poly", settings=None, engine=None):
     """One random start; seeds depend on k only, so start k of N = 25 and of N = 100 differ in N
-    alone. settings: in.study variables other than the defaults (the accuracy runs)."""
-    settings = settings or {}
-    suffix = "".join(f"_{key}{value}" for key, value in sorted(settings.items()))
+    alone. settings: in.study variables other than the defaults (the accuracy runs). engine: in.study
+    variables that change how states are relaxed or probed, not the protocol (the N = 400 starts:
+    the Krylov subproblem, no shear probes); such starts stay in the paper's tables."""
+    settings, engine = settings or {}, engine or {}
+    suffix = "".join(f"_{key}{value}" for key, value in sorted({**settings, **engine}.items()))
     return {"shape": shape, "library": library, "N": n, "E_t": target, "start": k,
-            "seed_position": 100 + k, "seed_orientation": 200 + k, "settings": settings,
+            "seed_position": 100 + k, "seed_orientation": 200 + k, "settings": settings, "engine": engine,
             "name": f"{shape}_N{n}_Et{target:.1e}_s{k}{suffix}"}
 
 
@@ -62,7 +64,9 @@ GROUPS = {
     "ensemble25": [start(s, 25, 3.2e-5, k) for s in SHAPES for k in range(1, 12)],
     "target": [start(s, 25, t, 1) for s in SHAPES for t in (1e-6, 3.2e-8)],
     "size100": [start(s, 100, 3.2e-5, k) for s in SHAPES for k in (1, 2, 3)],
-    "size400": [start(s, 400, 3.2e-5, 1) for s in SHAPES],
+    # 7 min for 400 tetrahedra on 2 ranks with the Krylov subproblem (bench/README.md); the exact
+    # one costs 3.3x per relaxation there, the shear probes 6 relaxations per expansion state
+    "size400": [start(s, 400, 3.2e-5, 1, engine={"subproblem": "krylov", "modulus": "no"}) for s in SHAPES],
     "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
     "accuracy": [accuracy_start(v, k) for v in VARIANTS for k in range(1, 12)],
 }
@@ -84,7 +88,7 @@ def lammps_command(s, ranks):
     variables = {"shape": s["shape"], "N": s["N"], "target": s["E_t"], "name": s["name"], "poly": library(s),
                  "seed_position": s["seed_position"], "seed_orientation": s["seed_orientation"]}
     cmd = ["mpirun", "-np", str(ranks), LMP, "-in", INPUT, "-screen", "none", "-log", "log.lammps"]
-    for key, value in list(variables.items()) + list(s.get("settings", {}).items()):
+    for key, value in list(variables.items()) + list(s.get("settings", {}).items()) + list(s.get("engine", {}).items()):
         cmd += ["-var", key, str(value)]
     return cmd
 
