@@ -46,7 +46,7 @@ static constexpr double ENERGY_RESOLUTION = 1.0e-11;
 // accepted steps in a row that must at least halve the residual or lower the energy by STALL_DROP
 // of itself
 static constexpr int STALL_STEPS = 200;
-static constexpr double STALL_DROP = 1.0e-5;
+static constexpr double STALL_DROP = 1.0e-3;
 // relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
 // rigid translation of the packing)
 static constexpr double ZERO_MODE_SHIFT = 1.0e-10;
@@ -438,8 +438,10 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     // STALL_STEPS accepted steps that neither halve the residual nor lower the energy by STALL_DROP
     // of itself crawl on a floor the precision estimate misses (a 25-cube state near E = 5e-11:
     // steps below the energy's resolution; an N = 400 tetrahedron state at E = 1.3e-9: 4e-8 of E
-    // per step, the residual alternating between two values, 0.08 s a step for over 40 minutes):
-    // stop, not in equilibrium
+    // per step, the residual alternating between two values, 0.08 s a step for over 40 minutes;
+    // with STALL_DROP 1e-5 another one of 400 tetrahedra at E = 1e-10 slid past that bound for
+    // over 15 minutes, while the five examples' relaxations never come near 1e-3): stop, not in
+    // equilibrium
     if (++window == STALL_STEPS) {
       if (residual_after > 0.5 * residual_window && energy_window - ecurrent < STALL_DROP * fabs(energy_window))
         return TRSMALL;
