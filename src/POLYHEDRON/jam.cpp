@@ -104,8 +104,7 @@ void Jam::command(int narg, char **arg)
                      record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
                      record.residual, record.stop_name(), record.undone ? " (E fell too far: step undone)" : "",
                      fix->protocol.pending_strain());
-    if (fix->protocol.stage() == JamStage::DONE && unrelaxed >= fix->protocol.parameters().unrelaxed &&
-        unrelaxed > 0 && comm->me == 0)
+    if (fix->protocol.stage() == JamStage::DONE && fix->protocol.ends_expansion(unrelaxed) && comm->me == 0)
       utils::logmesg(lmp, "jam: the expansion ends: {} states in a row out of equilibrium above the floor "
                      "(fix jam unrelaxed {}); the fits use the states before them\n", unrelaxed,
                      fix->protocol.parameters().unrelaxed);

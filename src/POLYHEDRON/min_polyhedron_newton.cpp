@@ -439,8 +439,8 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     // of itself crawl on a floor the precision estimate misses (a 25-cube state near E = 5e-11:
     // steps below the energy's resolution; an N = 400 tetrahedron state at E = 1.3e-9: 4e-8 of E
     // per step, the residual alternating between two values, 0.08 s a step for over 40 minutes;
-    // with STALL_DROP 1e-5 another one of 400 tetrahedra at E = 1e-10 slid past that bound for
-    // over 15 minutes, while the five examples' relaxations never come near 1e-3): stop, not in
+    // with STALL_DROP 1e-5 another one of 400 tetrahedra at E = 1e-10 slid past that bound for 14
+    // minutes until stopped; with 1e-3 the five examples reproduce their results): stop, not in
     // equilibrium
     if (++window == STALL_STEPS) {
       if (residual_after > 0.5 * residual_window && energy_window - ecurrent < STALL_DROP * fabs(energy_window))

@@ -89,8 +89,7 @@ void JamProtocol::observe(double energy, bool has_contacts, int unrelaxed_run)
       return;
     }
     last_energy_ = energy;
-    const bool relaxation_wall = par_.unrelaxed > 0 && unrelaxed_run >= par_.unrelaxed;
-    if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps || relaxation_wall) {
+    if (energy < par_.floor || !has_contacts || stage_steps_ >= par_.max_steps || ends_expansion(unrelaxed_run)) {
       stage_ = JamStage::DONE;
       pending_ = 0.0;
     } else {

@@ -64,6 +64,8 @@ class JamProtocol {
   // the expansion states in a row, this one included, that it left out of equilibrium above the
   // floor (0: this one is in equilibrium).
   void observe(double energy, bool has_contacts, int unrelaxed_run = 0);
+  // whether that many unrelaxed expansion states in a row end the expansion (keyword unrelaxed)
+  bool ends_expansion(int unrelaxed_run) const { return par_.unrelaxed > 0 && unrelaxed_run >= par_.unrelaxed; }
 
   std::vector<double> state() const;
   void restore(const std::vector<double> &state);

@@ -16,6 +16,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -79,5 +81,14 @@ class LammpsTest : public ::testing::Test {
 };
 
 inline std::string library() { return std::string(POLYHEDRON_POTENTIALS_DIR) + "/platonic.poly"; }
+
+// the whole text of a file the test wrote ("" when it is missing)
+inline std::string file_text(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 #endif

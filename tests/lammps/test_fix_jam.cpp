@@ -161,10 +161,7 @@ TEST_F(FixJamTest, ResumingWithOtherParametersIsRefusedNamingTheParameter)
   command("log none");
   EXPECT_EQ(jam_fix()->history.size(), 3u);
   EXPECT_EQ(jam_fix()->protocol.parameters().floor, 1e-10);
-  std::ifstream log("floor.log");
-  std::stringstream logged;
-  logged << log.rdbuf();
-  EXPECT_THAT(logged.str(), HasSubstr("resumed with floor 1e-10 (the run started with 1e-14)"));
+  EXPECT_THAT(file_text("floor.log"), HasSubstr("resumed with floor 1e-10 (the run started with 1e-14)"));
 }
 
 TEST_F(FixJamTest, BadParametersAreClearErrors)
@@ -240,12 +237,8 @@ TEST_F(FixJamTest, ExpansionStatesThatCannotBeRelaxedEndTheExpansion)
     EXPECT_GE(r->energy, 1e-10);
   }
   EXPECT_FALSE(jam_fix()->fit().threshold.valid());
-  std::ifstream log("wall.log"), json("wall.json");
-  std::stringstream logged, text;
-  logged << log.rdbuf();
-  text << json.rdbuf();
-  EXPECT_THAT(logged.str(), HasSubstr("the expansion ends: 2 states in a row out of equilibrium above the floor"));
-  EXPECT_THAT(text.str(), HasSubstr("\"unrelaxed\": 2"));
+  EXPECT_THAT(file_text("wall.log"), HasSubstr("the expansion ends: 2 states in a row out of equilibrium above the floor"));
+  EXPECT_THAT(file_text("wall.json"), HasSubstr("\"unrelaxed\": 2"));
 }
 
 TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
@@ -258,13 +251,10 @@ TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
   command("jam protocol");
   command("log none");
   ASSERT_FALSE(jam_fix()->fit().threshold.valid());
-  std::ifstream json("few.json"), log("few.log");
-  std::stringstream text, logged;
-  text << json.rdbuf();
-  logged << log.rdbuf();
-  EXPECT_THAT(text.str(), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null"));
-  EXPECT_THAT(logged.str(), HasSubstr("phi_J = undefined ("));
-  EXPECT_THAT(logged.str(), ::testing::Not(HasSubstr("+- 0.000000")));
+  const std::string logged = file_text("few.log");
+  EXPECT_THAT(file_text("few.json"), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null"));
+  EXPECT_THAT(logged, HasSubstr("phi_J = undefined ("));
+  EXPECT_THAT(logged, ::testing::Not(HasSubstr("+- 0.000000")));
 }
 
 TEST_F(FixJamTest, ShearProbesMeasureGOfEachFittedStateAndLeaveTheProtocolAlone)

@@ -18,14 +18,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string slurp(const std::string &file)
-{
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // the number after "key": inside the object that follows "section": ("" for the top level)
 double json_number(const std::string &json, const std::string &section, const std::string &key)
 {
@@ -118,7 +110,7 @@ TEST_F(NormalModes, RelaxedCrystalIsStableWithTranslationsAsItsOnlyZeroModes)
 {
   relaxed_crystal();
   command("normal_modes crystal dump 2");
-  const std::string json = slurp("crystal.modes.json");
+  const std::string json = file_text("crystal.modes.json");
   ASSERT_FALSE(json.empty());
   EXPECT_EQ(json_number(json, "", "N"), 27);
   EXPECT_EQ(json_number(json, "", "rattlers"), 0);
