@@ -29,6 +29,7 @@
 #include "output.h"
 #include "gather_on_rank0.h"
 #include "pair_polyhedron_overlap.h"
+#include "polyhedron_block_cache.h"
 #include "thermo.h"
 #include "timer.h"
 #include "update.h"
@@ -260,6 +261,8 @@ void MinPolyhedronNewton::move_by(double sign)
 
 int MinPolyhedronNewton::iterate(int maxiter)
 {
+  // each Hessian's factor on the memory of the last one's
+  PolyGeom::CholmodBlockCache factor_memory;
   const int stop = newton_iterations(maxiter);
   drop_model();
   if (comm->me == 0)
