@@ -8,7 +8,7 @@ usage: tools/study.py run MODE [--out DIR] [--jobs J] [--ranks R]
   MODE   quick (2 starts of tetrahedra and cubes, N = 25: the ctest), paper (11 starts x 5 solids
          at N = 25, target energies 1e-6 and 3.2e-8 for Fig. 3, 3 starts x 5 solids at N = 100, 11
          starts of a truncated tetrahedron and of a 1 x 1 x 2 cuboid at N = 25) or full (paper and
-         one start x 5 solids at N = 400)
+         3 starts x 5 solids at N = 400)
   DIR    default doc/study: raw/ gets one NAME.json (settings, seeds, LAMMPS version, wall time,
          fix jam's fits, structure) and NAME.csv (fix jam's states) per finished start, work/ the
          LAMMPS files of running ones (a killed start resumes from its newest restart file);
@@ -65,8 +65,11 @@ GROUPS = {
     "target": [start(s, 25, t, 1) for s in SHAPES for t in (1e-6, 3.2e-8)],
     "size100": [start(s, 100, 3.2e-5, k) for s in SHAPES for k in (1, 2, 3)],
     # 7 min for 400 tetrahedra on 2 ranks with the Krylov subproblem (bench/README.md); the exact
-    # one costs 3.3x per relaxation there, the shear probes 6 relaxations per expansion state
-    "size400": [start(s, 400, 3.2e-5, 1, engine={"subproblem": "krylov", "modulus": "no"}) for s in SHAPES],
+    # one costs 3.3x per relaxation there, the shear probes 6 relaxations per expansion state.
+    # Three starts per solid, the cheapest solids first (5 to 40 min per start on one core), so that
+    # a run stopped early leaves the most solids with an interval
+    "size400": [start(s, 400, 3.2e-5, k, engine={"subproblem": "krylov", "modulus": "no"})
+                for k in (1, 2, 3) for s in ("icosahedron", "dodecahedron", "octahedron", "cube", "tetrahedron")],
     "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
     "accuracy": [accuracy_start(v, k) for v in VARIANTS for k in range(1, 12)],
 }

@@ -44,8 +44,8 @@ using namespace LAMMPS_NS;
 // energy changes this small relative to the energy are rounding, not a trend (near jamming the
 // overlap volumes' rounding reaches a few 1e-12 of the energy)
 static constexpr double ENERGY_RESOLUTION = 1.0e-11;
-// accepted steps in a row that must at least halve the residual or lower the energy by STALL_DROP
-// of itself
+// min_modify stall's defaults: accepted steps in a row that must at least halve the residual or
+// lower the energy by STALL_DROP of itself
 static constexpr int STALL_STEPS = 200;
 static constexpr double STALL_DROP = 1.0e-3;
 // relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
@@ -58,25 +58,38 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(false)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(false), stall_steps(STALL_STEPS), stall_drop(STALL_DROP)
 {
 }
 
 /* ----------------------------------------------------------------------
-   min_modify subproblem exact|krylov
+   min_modify subproblem exact|krylov, min_modify stall steps drop
 ------------------------------------------------------------------------- */
 
 int MinPolyhedronNewton::modify_param(int narg, char **arg)
 {
-  if (strcmp(arg[0], "subproblem") != 0) return 0;
-  if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify subproblem", error);
-  if (strcmp(arg[1], "exact") == 0)
-    krylov = false;
-  else if (strcmp(arg[1], "krylov") == 0)
-    krylov = true;
-  else
-    error->all(FLERR, "min_modify subproblem {}: unknown solver, expected exact or krylov", arg[1]);
-  return 2;
+  if (strcmp(arg[0], "subproblem") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify subproblem", error);
+    if (strcmp(arg[1], "exact") == 0)
+      krylov = false;
+    else if (strcmp(arg[1], "krylov") == 0)
+      krylov = true;
+    else
+      error->all(FLERR, "min_modify subproblem {}: unknown solver, expected exact or krylov", arg[1]);
+    return 2;
+  }
+  if (strcmp(arg[0], "stall") == 0) {
+    if (narg < 3) utils::missing_cmd_args(FLERR, "min_modify stall", error);
+    const int steps = utils::inumeric(FLERR, arg[1], false, lmp);
+    const double drop = utils::numeric(FLERR, arg[2], false, lmp);
+    if (steps < 0) error->all(FLERR, "min_modify stall {}: the number of steps must be >= 0 (0: never)", arg[1]);
+    if (!(drop >= 0.0 && drop < 1.0))
+      error->all(FLERR, "min_modify stall {} {}: the relative energy drop must be in [0, 1)", arg[1], arg[2]);
+    stall_steps = steps;
+    stall_drop = drop;
+    return 3;
+  }
+  return 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -112,8 +125,8 @@ void MinPolyhedronNewton::setup_style()
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
   if (comm->me == 0)
-    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {}\n", dmax,
-                   pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact");
+    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {}\n",
+                   dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -438,15 +451,15 @@ int MinPolyhedronNewton::newton_iterations(int maxiter)
     residual = residual_after;
     floor_estimate = precision_floor();
     if (converged(before, ecurrent, residual_after, floor_estimate) && !at_saddle()) return converged_code();
-    // STALL_STEPS accepted steps that neither halve the residual nor lower the energy by STALL_DROP
+    // stall_steps accepted steps that neither halve the residual nor lower the energy by stall_drop
     // of itself crawl on a floor the precision estimate misses (a 25-cube state near E = 5e-11:
     // steps below the energy's resolution; an N = 400 tetrahedron state at E = 1.3e-9: 4e-8 of E
     // per step, the residual alternating between two values, 0.08 s a step for over 40 minutes;
-    // with STALL_DROP 1e-5 another one of 400 tetrahedra at E = 1e-10 slid past that bound for 14
+    // with a drop of 1e-5 another one of 400 tetrahedra at E = 1e-10 slid past that bound for 14
     // minutes until stopped; with 1e-3 the five examples reproduce their results): stop, not in
     // equilibrium
-    if (++window == STALL_STEPS) {
-      if (residual_after > 0.5 * residual_window && energy_window - ecurrent < STALL_DROP * fabs(energy_window))
+    if (stall_steps && ++window == stall_steps) {
+      if (residual_after > 0.5 * residual_window && energy_window - ecurrent < stall_drop * fabs(energy_window))
         return TRSMALL;
       window = 0;
       energy_window = ecurrent;

@@ -55,6 +55,8 @@ class MinPolyhedronNewton : public MinPolyhedron {
   Eigen::VectorXd gradient;                          // rank 0
   Eigen::SparseMatrix<double> hessian;               // rank 0
   bool krylov;                 // min_modify subproblem krylov: the model in a Krylov space of one factorization
+  int stall_steps;             // min_modify stall: accepted steps in a row that must halve the residual or
+  double stall_drop;           // lower the energy by stall_drop of itself (0 steps: never stalled)
   std::unique_ptr<PolyGeom::TrustRegionSubproblem> model;    // rank 0: the factored model of the last Hessian
 
   int newton_iterations(int maxiter);

@@ -162,6 +162,31 @@ TEST_P(MinPolyhedron, CompressedCrystalEndsInAStableMinimumNearCGs)
   EXPECT_NEAR(ours, cg, 0.03 * cg) << "CG " << cg;
 }
 
+TEST_P(MinPolyhedron, ASlowRelaxationStopsAsStalled)
+{
+  if (!newton()) GTEST_SKIP() << "min_modify stall belongs to polyhedron/newton";
+  cube_crystal(3, 0.98);
+  command("displace_atoms all random 0.01 0.01 0.01 4321");
+  command("orient_polyhedra all perturb 0.02 8765");
+  command("write_restart crystal.restart");
+  cube_pair_style();
+  // steps of at most 1e-5 (the overlaps are 0.02 deep) lower the energy by far less than half of
+  // itself in 5 steps, and the residual does not halve
+  command("min_modify dmax 1e-5 stall 5 0.5");
+  const double start = energy();
+  command("minimize 0 1e-10 100000 1000000");
+  EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::TRSMALL);
+  EXPECT_EQ(lmp->update->minimize->niter, 5);
+  EXPECT_LT(energy(), start);
+  // stall 0: never stalled, so the same start runs to the iteration cap
+  command("clear");
+  command("read_restart crystal.restart");
+  cube_pair_style();
+  command("min_modify dmax 1e-5 stall 0 0.5");
+  command("minimize 0 1e-10 50 1000000");
+  EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::MAXITER);
+}
+
 TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
 {
   cube_crystal(2, 0.98);
@@ -196,6 +221,9 @@ TEST_P(MinPolyhedron, Refusals)
   if (newton()) {
     EXPECT_THAT(error_of("min_modify subproblem lanczos"), HasSubstr("min_modify subproblem lanczos: unknown solver"));
     EXPECT_THAT(error_of("min_modify subproblem"), HasSubstr("min_modify subproblem"));
+    EXPECT_THAT(error_of("min_modify stall -1 0.1"), HasSubstr("min_modify stall -1: the number of steps must be >= 0"));
+    EXPECT_THAT(error_of("min_modify stall 10 1.5"), HasSubstr("min_modify stall 10 1.5: the relative energy drop"));
+    EXPECT_THAT(error_of("min_modify stall 10"), HasSubstr("min_modify stall"));
     command("fix hold all setforce 0.0 0.0 0.0");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("cannot honour fix hold (setforce)"));
     command("unfix hold");
