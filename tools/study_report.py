@@ -79,6 +79,34 @@ def fitted_states(record):
     return [r for r in last_expansion(record["rows"]) if lo <= float(r["phi"]) <= hi]
 
 
+WINDOW, LEAST = 0.25, 4    # fix jam's fit window: depth <= WINDOW d_0, or the LEAST shallowest states
+
+
+def window_betas(record):
+    """beta refitted from the start's CSV with its own phi_J over three windows of its last
+    expansion's states (depth and energy > 0): nearest jamming (fix jam's window, which reproduces
+    its beta to the CSV's 10 digits), farther out (depth > WINDOW d_0) and all of them; None where
+    fewer than 3 states of a window lie above phi_J."""
+    states = sorted(((float(r["phi"]), float(r["energy"]), float(r["depth"])) for r in last_expansion(record["rows"])
+                     if float(r["energy"]) > 0.0 and float(r["depth"]) > 0.0), reverse=True)
+    phi_j = record["jam"]["phi_J"]["value"]
+    if not states or phi_j is None:
+        return None
+    d0 = states[0][2]
+    near = [s for s in states if s[2] <= WINDOW * d0]
+    if len(near) < LEAST:
+        near = sorted(states, key=lambda s: s[2])[:LEAST]
+    far = [s for s in states if s[2] > WINDOW * d0]
+
+    def slope(window):
+        above = [s for s in window if s[0] > phi_j]
+        if len(above) < 3:
+            return None
+        return float(np.polyfit(np.log([s[0] - phi_j for s in above]), np.log([s[1] for s in above]), 1)[0])
+
+    return {"near": slope(near), "far": slope(far), "all": slope(states)}
+
+
 def mean_interval(values, level=0.95):
     """Mean and the half-width of its Student-t interval; None where fewer than 2 values."""
     v = np.asarray(values, float)
@@ -242,6 +270,28 @@ def table(header, lines):
     return "\n".join([rule, row(header), rule] + [row(l) for l in lines] + [rule, ""])
 
 
+def window_table(records):
+    """Table II's beta refitted over other windows of the same states (window_betas)."""
+    lines = []
+    for shape in SHAPES:
+        for label in ("disordered", "partially ordered", "ordered"):
+            members = [r for r in records if r["shape"] == shape and r["N"] == 25 and r["E_t"] == 3.2e-5
+                       and r["phase"] == label]
+            fits = [b for b in map(window_betas, members) if b]
+            if not fits:
+                continue
+            cells = []
+            for key in ("near", "far", "all"):
+                values = [b[key] for b in fits if b[key] is not None]
+                cells.append("--" if not values else f"{np.mean(values):.2f} ({len(values)})")
+            v = PAPER_BETA.get((shape, label))
+            lines.append([shape, phase_name(shape, label), *cells, "--" if v is None else pm(v[0], v[1], 2)])
+    return ["beta at N = 25, E_t = 3.2e-5 refitted over other windows of each start's states, with its own phi_J: "
+            "nearest jamming (depth <= d_0/4, fix jam's window), farther out (depth > d_0/4) and all "
+            "(mean over the starts, in brackets how many had 3 states above phi_J)\n",
+            table(["shape", "phase", "nearest (fix jam)", "farther", "all", "paper beta"], lines)]
+
+
 def accuracy_table(accuracy):
     if not accuracy:
         return []
@@ -286,6 +336,7 @@ def results_page(records, rows, psi, figures, accuracy):
                     pm(r["beta_mean"], r["beta_maxdev"], 2), pm(r["Z_J_mean"], r["Z_J_ci95"], 2), fmt(r["S_mean"], 4),
                     fmt(r["wall_s_mean"], 1)]
                    for r in rows if r["phase"] != "all"])]
+    text += window_table(records)
     text += accuracy_table(accuracy)
     for name, caption in figures:
         text.append(f".. figure:: {name}\n\n   {caption}\n")

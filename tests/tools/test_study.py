@@ -45,8 +45,26 @@ def phase_rule():
         check(f"phase rule S = {s}, beta = {beta}", got == expected, f"({got})")
 
 
+def fit_windows():
+    """Synthetic states with E = (phi - phi_J)^6 nearest jamming (depth <= d_0/4) and ^4 farther
+    out: the three windows give 6, 4 and the exponent of the whole set's least squares."""
+    phi_j, d0 = 0.6, 0.04
+    rows = [{"stage": "consolidate", "phi": "0.9", "energy": "1e-5", "depth": str(d0), "equilibrium": "1", "undone": "0"}]
+    dphis = [0.1, 0.08, 0.06, 0.05, 0.02, 0.01, 0.005, 0.002]
+    for k, dphi in enumerate(dphis):
+        depth = d0 * (dphi / dphis[0]) ** (2.0 if k >= 4 else 0.2)    # the last four at depth < d_0/4
+        energy = dphi ** (6.0 if k >= 4 else 4.0) * (1.0 if k >= 4 else dphis[4] ** 2)
+        rows.append({"stage": "expand", "phi": repr(phi_j + dphi), "energy": repr(energy), "depth": repr(depth),
+                     "equilibrium": "1", "undone": "0"})
+    got = study_report.window_betas({"rows": rows, "jam": {"phi_J": {"value": phi_j}}})
+    check("refitted beta nearest jamming", abs(got["near"] - 6.0) < 1e-9, f"({got['near']})")
+    check("refitted beta farther out", abs(got["far"] - 4.0) < 1e-9, f"({got['far']})")
+    check("refitted beta over all states lies between", 4.0 < got["all"] < 6.0, f"({got['all']})")
+
+
 with tempfile.TemporaryDirectory() as work:
     phase_rule()
+    fit_windows()
     a, b = os.path.join(work, "a"), os.path.join(work, "b")
     first = run(a)
     check("uninterrupted quick run", first.returncode == 0, first.stdout[-300:] + first.stderr[-300:])
