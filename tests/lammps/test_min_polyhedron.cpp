@@ -162,9 +162,11 @@ TEST_P(MinPolyhedron, CompressedCrystalEndsInAStableMinimumNearCGs)
   EXPECT_NEAR(ours, cg, 0.03 * cg) << "CG " << cg;
 }
 
-TEST_P(MinPolyhedron, ASlowRelaxationStopsAsStalled)
+// min_modify stall belongs to polyhedron/newton
+class MinPolyhedronNewton : public MinPolyhedron {};
+
+TEST_P(MinPolyhedronNewton, ASlowRelaxationStopsAsStalled)
 {
-  if (!newton()) GTEST_SKIP() << "min_modify stall belongs to polyhedron/newton";
   cube_crystal(3, 0.98);
   command("displace_atoms all random 0.01 0.01 0.01 4321");
   command("orient_polyhedra all perturb 0.02 8765");
@@ -237,9 +239,16 @@ TEST_P(MinPolyhedron, Refusals)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES),
-                         [](const ::testing::TestParamInfo<const char *> &info) {
-                           std::string name = std::string(info.param).substr(11);
-                           std::replace(name.begin(), name.end(), ' ', '_');
-                           return name;
-                         });
+namespace {
+
+std::string style_name(const ::testing::TestParamInfo<const char *> &info)
+{
+  std::string name = std::string(info.param).substr(11);
+  std::replace(name.begin(), name.end(), ' ', '_');
+  return name;
+}
+
+}    // namespace
+
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES), style_name);
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1]), style_name);
