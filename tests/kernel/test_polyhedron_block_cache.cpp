@@ -3,6 +3,7 @@
 // library handed out go back to it; nothing stays kept once the last scope ends.
 #include "polyhedron_block_cache.h"
 
+#include <Eigen/CholmodSupport>
 #include <SuiteSparse_config.h>
 #include <gtest/gtest.h>
 
@@ -134,4 +135,15 @@ TEST(CholmodBlockCache, SuiteSparseAllocatesThroughIt)
   EXPECT_EQ(CholmodBlockCache::kept_blocks(), 1);
   EXPECT_EQ(SuiteSparse_malloc(2, LARGE), block);
   SuiteSparse_free(block);
+}
+
+TEST(CholmodBlockCache, CholmodsStartAndFinishLeaveTheRoutingAlone)
+{
+  // a block the cache handed out must never reach the C library's free with a stale record left,
+  // so nothing may put SuiteSparse's default hooks back while the process runs
+  CholmodBlockCache scope;
+  { Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor; }    // cholmod_start, cholmod_finish
+  void *block = SuiteSparse_malloc(2, LARGE);
+  SuiteSparse_free(block);
+  EXPECT_EQ(CholmodBlockCache::kept_blocks(), 1);
 }
