@@ -84,8 +84,8 @@ WINDOW, LEAST = 0.25, 4    # fix jam's fit window: depth <= WINDOW d_0, or the L
 
 def window_betas(record):
     """beta refitted from the start's CSV with its own phi_J over three windows of its last
-    expansion's states (depth and energy > 0): nearest jamming (fix jam's window, which reproduces
-    its beta to the CSV's 10 digits), farther out (depth > WINDOW d_0) and all of them; None where
+    expansion's states (depth and energy > 0): nearest jamming (fix jam's window; on the study's
+    N = 25 starts it gives fix jam's beta to within 5e-7, the CSV keeping 10 digits), farther out (depth > WINDOW d_0) and all of them; None where
     fewer than 3 states of a window lie above phi_J."""
     states = sorted(((float(r["phi"]), float(r["energy"]), float(r["depth"])) for r in last_expansion(record["rows"])
                      if float(r["energy"]) > 0.0 and float(r["depth"]) > 0.0), reverse=True)

@@ -3,12 +3,13 @@
    Minimization kernel (plain C++17 + CHOLMOD, no LAMMPS types).
 
    Every new Hessian gets a new CHOLMOD factor, and near jamming that factor
-   is nearly dense (about 300 MB at N = 2000, 12000 dofs). Freed, the C
-   library returns such blocks to the system, and the next factor's pages
-   are mapped and zeroed again by the kernel on first touch: measured at
-   N = 2000, 0.4-0.6 s of a 1.9 s Newton iteration. While a
-   CholmodBlockCache lives, SuiteSparse's large blocks are kept when freed
-   and handed out again to the next request they fit.
+   is nearly dense (about 100 MB of values at N = 2000, 12000 dofs, and
+   more of work space). Freed, the C library returns such blocks to the
+   system, and the next factor's pages are mapped and zeroed again by the
+   kernel on first touch: measured at N = 2000, 0.4-0.7 s of a 1.9 s
+   Newton iteration. While a CholmodBlockCache lives, SuiteSparse's large
+   blocks are kept when freed and handed out again to the next request
+   they fit.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_BLOCK_CACHE_H
