@@ -13,9 +13,10 @@ import csv
 import glob
 import json
 import os
+import warnings
 
 import numpy as np
-from scipy import stats
+from scipy import optimize, stats
 
 import structure
 
@@ -82,29 +83,68 @@ def fitted_states(record):
 WINDOW, LEAST = 0.25, 4    # fix jam's fit window: depth <= WINDOW d_0, or the LEAST shallowest states
 
 
-def window_betas(record):
-    """beta refitted from the start's CSV with its own phi_J over three windows of its last
-    expansion's states (depth and energy > 0): nearest jamming (fix jam's window; on the study's
-    N = 25 starts it gives fix jam's beta to within 5e-7, the CSV keeping 10 digits), farther out (depth > WINDOW d_0) and all of them; None where
-    fewer than 3 states of a window lie above phi_J."""
+def expansion_windows(record):
+    """The start's last-expansion states (phi, E, depth; depth and energy > 0), nearest first in
+    phi order: all, nearest jamming (fix jam's window: depth <= WINDOW d_0, or the LEAST shallowest)
+    and farther out; None where there are none or no phi_J."""
     states = sorted(((float(r["phi"]), float(r["energy"]), float(r["depth"])) for r in last_expansion(record["rows"])
                      if float(r["energy"]) > 0.0 and float(r["depth"]) > 0.0), reverse=True)
-    phi_j = record["jam"]["phi_J"]["value"]
-    if not states or phi_j is None:
+    if not states or record["jam"]["phi_J"]["value"] is None:
         return None
     d0 = states[0][2]
     near = [s for s in states if s[2] <= WINDOW * d0]
     if len(near) < LEAST:
         near = sorted(states, key=lambda s: s[2])[:LEAST]
-    far = [s for s in states if s[2] > WINDOW * d0]
+    return {"all": states, "near": near, "far": [s for s in states if s[2] > WINDOW * d0]}
 
-    def slope(window):
-        above = [s for s in window if s[0] > phi_j]
-        if len(above) < 3:
-            return None
-        return float(np.polyfit(np.log([s[0] - phi_j for s in above]), np.log([s[1] for s in above]), 1)[0])
 
-    return {"near": slope(near), "far": slope(far), "all": slope(states)}
+def power_law_exponent(window, phi_j):
+    """Least-squares slope of log E against log(phi - phi_j) over the states above phi_j; None
+    where fewer than 3."""
+    above = [s for s in window if s[0] > phi_j]
+    if len(above) < 3:
+        return None
+    return float(np.polyfit(np.log([s[0] - phi_j for s in above]), np.log([s[1] for s in above]), 1)[0])
+
+
+def window_betas(record):
+    """beta refitted from the start's CSV with its own phi_J over three windows of its last
+    expansion's states: nearest jamming (fix jam's window; on the study's N = 25 starts it gives
+    fix jam's beta to within 5e-7, the CSV keeping 10 digits), farther out and all of them; None
+    where fewer than 3 states of a window lie above phi_J."""
+    windows = expansion_windows(record)
+    if windows is None:
+        return None
+    phi_j = record["jam"]["phi_J"]["value"]
+    return {key: power_law_exponent(windows[key], phi_j) for key in ("near", "far", "all")}
+
+
+BETA_STEP = 5e-4    # phi_J's change for beta's derivative by central differences
+
+
+def beta_against_phi_j(record, target):
+    """How fix jam's beta (its nearest window) depends on phi_J: d beta / d phi_J (central
+    differences, BETA_STEP) and the shift of phi_J that makes it `target` (None where the window
+    cannot reach it with 3 states above phi_J); None where the start has no fit."""
+    windows = expansion_windows(record)
+    if windows is None:
+        return None
+    near, phi_j = windows["near"], record["jam"]["phi_J"]["value"]
+    lower, upper = power_law_exponent(near, phi_j - BETA_STEP), power_law_exponent(near, phi_j + BETA_STEP)
+    if lower is None or upper is None:
+        return None
+    shift = None
+    if target is not None:
+        # beta falls as phi_J rises towards the states; phi_J may rise until 3 states stay above it
+        highest = sorted(s[0] for s in near)[-3] - 1e-12
+        miss = lambda d: power_law_exponent(near, phi_j + d) - target
+        lo, hi = -0.05, highest - phi_j
+        with warnings.catch_warnings():
+            # a phi_J just below the third state puts one log far from the others: poorly conditioned, not wrong
+            warnings.simplefilter("ignore", np.exceptions.RankWarning if hasattr(np, "exceptions") else np.RankWarning)
+            if miss(lo) * miss(hi) < 0.0:
+                shift = float(optimize.brentq(miss, lo, hi, xtol=1e-10))
+    return {"slope": (upper - lower) / (2.0 * BETA_STEP), "shift": shift}
 
 
 def mean_interval(values, level=0.95):
@@ -292,6 +332,33 @@ def window_table(records):
             table(["shape", "phase", "nearest (fix jam)", "farther", "all", "paper beta"], lines)]
 
 
+def beta_phi_j_table(records):
+    """Table II's beta against phi_J: how far phi_J would have to move for the paper's beta."""
+    lines = []
+    for shape in SHAPES:
+        for label in ("disordered", "partially ordered", "ordered"):
+            paper = PAPER_BETA.get((shape, label))
+            members = [r for r in records if r["shape"] == shape and r["N"] == 25 and r["E_t"] == 3.2e-5
+                       and r["phase"] == label]
+            fits = [f for f in (beta_against_phi_j(r, paper[0] if paper else None) for r in members) if f]
+            if not fits:
+                continue
+            shifts = [f["shift"] for f in fits if f["shift"] is not None]
+            phi = PAPER_PHI_J.get((shape, label))
+            lines.append([shape, phase_name(shape, label), len(fits),
+                          f"{np.mean([r['jam']['beta']['value'] for r in members]):.2f}",
+                          f"{-1e-3 * np.mean([f['slope'] for f in fits]):.2f}",
+                          "--" if paper is None else pm(paper[0], paper[1], 2),
+                          "--" if not shifts else f"{np.mean(shifts):+.1e} ({len(shifts)})",
+                          "--" if not shifts else f"{np.min(shifts):+.1e} to {np.max(shifts):+.1e}",
+                          "--" if phi is None or phi[1] is None else f"+- {phi[1]:.3f}"])
+    return ["beta at N = 25, E_t = 3.2e-5 against phi_J: its change for phi_J lower by 0.001 (fix jam's window, "
+            "mean over the starts), and the shift of each start's phi_J that gives the paper's beta (mean, in "
+            "brackets how many starts reach it; range), beside the half-width of the paper's phi_J interval\n",
+            table(["shape", "phase", "starts", "beta", "beta change per -0.001", "paper beta", "phi_J shift for it",
+                   "range", "paper phi_J"], lines)]
+
+
 def accuracy_table(accuracy):
     if not accuracy:
         return []
@@ -337,6 +404,7 @@ def results_page(records, rows, psi, figures, accuracy):
                     fmt(r["wall_s_mean"], 1)]
                    for r in rows if r["phase"] != "all"])]
     text += window_table(records)
+    text += beta_phi_j_table(records)
     text += accuracy_table(accuracy)
     for name, caption in figures:
         text.append(f".. figure:: {name}\n\n   {caption}\n")

@@ -12,6 +12,8 @@ import sys
 import tempfile
 import time
 
+import numpy as np
+
 root = sys.argv[1]
 driver = [sys.executable, os.path.join(root, "tools", "study.py")]
 sys.path.insert(0, os.path.join(root, "tools"))
@@ -62,9 +64,31 @@ def fit_windows():
     check("refitted beta over all states lies between", 4.0 < got["all"] < 6.0, f"({got['all']})")
 
 
+def beta_against_phi_j():
+    """E = (phi - 0.6)^6 exactly, fitted with a phi_J 0.002 too high: the shift back to 6 is -0.002,
+    and beta's derivative is least squares' own over fix jam's window, -beta cov(x, -1/dphi) / var(x)
+    with x = log dphi."""
+    true_phi_j, beta = 0.6, 6.0
+    dphis = np.array([0.1, 0.07, 0.05, 0.035, 0.025, 0.018, 0.013, 0.01])
+    rows = [{"stage": "expand", "phi": repr(true_phi_j + d), "energy": repr(d ** beta), "depth": repr(0.01 * d),
+             "equilibrium": "1", "undone": "0"} for d in dphis]
+    exact = {"rows": rows, "jam": {"phi_J": {"value": true_phi_j}}}
+    near = dphis[dphis <= 0.025]    # depth <= d_0/4: fix jam's window
+    x = np.log(near)
+    slope = -beta * np.cov(x, -1.0 / near, bias=True)[0, 1] / np.var(x)
+    got = study_report.beta_against_phi_j(exact, beta)
+    check("d beta / d phi_J of an exact power law", abs(got["slope"] / slope - 1.0) < 1e-2, f"({got['slope']} / {slope})")
+    check("no shift where beta is already the target", abs(got["shift"]) < 1e-9, f"({got['shift']})")
+    off = {"rows": rows, "jam": {"phi_J": {"value": true_phi_j + 0.002}}}
+    got = study_report.beta_against_phi_j(off, beta)
+    check("the shift that restores beta is phi_J's error", abs(got["shift"] + 0.002) < 1e-8, f"({got['shift']})")
+    check("a target beyond the window's reach has no shift", study_report.beta_against_phi_j(off, 1e3)["shift"] is None)
+
+
 with tempfile.TemporaryDirectory() as work:
     phase_rule()
     fit_windows()
+    beta_against_phi_j()
     a, b = os.path.join(work, "a"), os.path.join(work, "b")
     first = run(a)
     check("uninterrupted quick run", first.returncode == 0, first.stdout[-300:] + first.stderr[-300:])
