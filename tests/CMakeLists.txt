@@ -25,6 +25,14 @@ set(STYLE_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/style_tests)
 file(MAKE_DIRECTORY ${STYLE_TEST_DIR})
 gtest_discover_tests(test_polyhedron_styles WORKING_DIRECTORY ${STYLE_TEST_DIR} DISCOVERY_TIMEOUT 60)
 
+# polyhedron/newton's broadcasts after rank 0's factorizations: MPI_Bcast's data, waiting ranks asleep.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(test_broadcast_asleep mpi/test_broadcast_asleep.cpp)
+target_link_libraries(test_broadcast_asleep PRIVATE MPI::MPI_CXX)
+target_include_directories(test_broadcast_asleep PRIVATE ${POLYHEDRON_DIR})
+add_test(NAME BroadcastAsleep.SameDataAndTheWaitingRankSleeps
+  COMMAND mpirun --oversubscribe -np 2 $<TARGET_FILE:test_broadcast_asleep>)
+
 # The same answer on any number of ranks: identical write_data output on 1, 2 and 4 ranks.
 add_test(NAME AtomStylePolyhedron.RankInvariance
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/rank_invariance.sh $<TARGET_FILE:lmp>

@@ -21,6 +21,7 @@
 #include "min_polyhedron_newton.h"
 
 #include "atom.h"
+#include "broadcast_asleep.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -229,7 +230,8 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
       Eigen::Map<Eigen::VectorXd>(step.data(), ndof) = p;
     }
   }
-  MPI_Bcast(header, 4, MPI_DOUBLE, 0, world);
+  // rank 0 may have factored a Hessian meanwhile: the others wait asleep
+  broadcast_asleep(header, 4, MPI_DOUBLE, world);
   if (header[0] == 0.0) return false;
   MPI_Bcast(step.data(), ndof, MPI_DOUBLE, 0, world);
   predicted = header[1];
@@ -373,7 +375,7 @@ bool MinPolyhedronNewton::at_saddle()
   int saddle = 0;
   if (comm->me == 0) saddle = PolyGeom::has_negative_curvature(hessian, CURVATURE_RESOLUTION * mean_diagonal());
   factorizations++;
-  MPI_Bcast(&saddle, 1, MPI_INT, 0, world);
+  broadcast_asleep(&saddle, 1, MPI_INT, world);
   if (saddle) saddles_left++;
   return saddle != 0;
 }
