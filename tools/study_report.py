@@ -333,30 +333,33 @@ def window_table(records):
 
 
 def beta_phi_j_table(records):
-    """Table II's beta against phi_J: how far phi_J would have to move for the paper's beta."""
+    """Table II's beta against phi_J: how far phi_J would have to move for the paper's beta (whose
+    Table II is of N = 25; the larger systems are compared with it too)."""
     lines = []
-    for shape in SHAPES:
+    for (shape, n, target), ensemble in groups(records):
+        if target != 3.2e-5:
+            continue
         for label in ("disordered", "partially ordered", "ordered"):
             paper = PAPER_BETA.get((shape, label))
-            members = [r for r in records if r["shape"] == shape and r["N"] == 25 and r["E_t"] == 3.2e-5
-                       and r["phase"] == label]
+            members = [r for r in ensemble if r["phase"] == label]
             fits = [f for f in (beta_against_phi_j(r, paper[0] if paper else None) for r in members) if f]
             if not fits:
                 continue
             shifts = [f["shift"] for f in fits if f["shift"] is not None]
-            phi = PAPER_PHI_J.get((shape, label))
-            lines.append([shape, phase_name(shape, label), len(fits),
+            phi = PAPER_PHI_J.get((shape, label)) if n == 25 else None
+            lines.append([shape, n, phase_name(shape, label), len(fits),
                           f"{np.mean([r['jam']['beta']['value'] for r in members]):.2f}",
                           f"{-1e-3 * np.mean([f['slope'] for f in fits]):.2f}",
                           "--" if paper is None else pm(paper[0], paper[1], 2),
                           "--" if not shifts else f"{np.mean(shifts):+.1e} ({len(shifts)})",
                           "--" if not shifts else f"{np.min(shifts):+.1e} to {np.max(shifts):+.1e}",
                           "--" if phi is None or phi[1] is None else f"+- {phi[1]:.3f}"])
-    return ["beta at N = 25, E_t = 3.2e-5 against phi_J: its change for phi_J lower by 0.001 (fix jam's window, "
-            "mean over the starts), and the shift of each start's phi_J that gives the paper's beta (mean, in "
-            "brackets how many starts reach it; range), beside the half-width of the paper's phi_J interval\n",
-            table(["shape", "phase", "starts", "beta", "beta change per -0.001", "paper beta", "phi_J shift for it",
-                   "range", "paper phi_J"], lines)]
+    return ["beta at E_t = 3.2e-5 against phi_J: its change for phi_J lower by 0.001 (fix jam's window, "
+            "mean over the starts), and the shift of each start's phi_J that gives the paper's (N = 25) beta "
+            "(mean, in brackets how many starts reach it; range), beside the half-width of the paper's N = 25 "
+            "phi_J interval\n",
+            table(["shape", "N", "phase", "starts", "beta", "beta change per -0.001", "paper beta",
+                   "phi_J shift for it", "range", "paper phi_J"], lines)]
 
 
 def accuracy_table(accuracy):
