@@ -26,6 +26,10 @@ namespace LAMMPS_NS {
 // within a few percent of their length. The data and their order are those of MPI_Bcast. Collective.
 inline void broadcast_asleep(void *buffer, int count, MPI_Datatype type, MPI_Comm world)
 {
+#ifdef MPI_STUBS
+  // LAMMPS's serial MPI stubs have no non-blocking collectives, and one rank has no one waiting
+  MPI_Bcast(buffer, count, type, 0, world);
+#else
   using namespace std::chrono;
   constexpr microseconds SPIN(1000), LONGEST_SLEEP(1000);
   int me;
@@ -44,6 +48,7 @@ inline void broadcast_asleep(void *buffer, int count, MPI_Datatype type, MPI_Com
     if (waited > SPIN) std::this_thread::sleep_for(std::min(waited / 32, LONGEST_SLEEP));
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
   }
+#endif
 }
 
 }    // namespace LAMMPS_NS
