@@ -32,6 +32,9 @@ target_link_libraries(test_broadcast_asleep PRIVATE MPI::MPI_CXX)
 target_include_directories(test_broadcast_asleep PRIVATE ${POLYHEDRON_DIR})
 add_test(NAME BroadcastAsleep.SameDataAndTheWaitingRankSleeps
   COMMAND mpirun --oversubscribe -np 2 $<TARGET_FILE:test_broadcast_asleep>)
+# Open MPI refuses root without these (the shell-script tests set them the same way)
+set_tests_properties(BroadcastAsleep.SameDataAndTheWaitingRankSleeps PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The same answer on any number of ranks: identical write_data output on 1, 2 and 4 ranks.
 add_test(NAME AtomStylePolyhedron.RankInvariance
