@@ -341,14 +341,16 @@ def beta_phi_j_table(records):
             continue
         for label in ("disordered", "partially ordered", "ordered"):
             paper = PAPER_BETA.get((shape, label))
-            members = [r for r in ensemble if r["phase"] == label]
-            fits = [f for f in (beta_against_phi_j(r, paper[0] if paper else None) for r in members) if f]
-            if not fits:
+            # the starts with a derivative, and their fix jam beta beside it
+            fitted = [(r, f) for r in ensemble if r["phase"] == label
+                      for f in [beta_against_phi_j(r, paper[0] if paper else None)] if f]
+            if not fitted:
                 continue
+            fits = [f for _, f in fitted]
             shifts = [f["shift"] for f in fits if f["shift"] is not None]
             phi = PAPER_PHI_J.get((shape, label)) if n == 25 else None
             lines.append([shape, n, phase_name(shape, label), len(fits),
-                          f"{np.mean([r['jam']['beta']['value'] for r in members]):.2f}",
+                          f"{np.mean([r['jam']['beta']['value'] for r, _ in fitted]):.2f}",
                           f"{-1e-3 * np.mean([f['slope'] for f in fits]):.2f}",
                           "--" if paper is None else pm(paper[0], paper[1], 2),
                           "--" if not shifts else f"{np.mean(shifts):+.1e} ({len(shifts)})",
