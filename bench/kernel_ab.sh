@@ -2,7 +2,7 @@
 # The working tree's overlap kernel against the one of git revision REV (default HEAD), timed in
 # one process on the same poses, benchmarks interleaved at random, the fastest of REPS repetitions
 # kept (on a shared machine the minimum is what the load leaves alone). Prints a markdown table.
-#   bench/kernel_ab.sh [REV]      REPS=15 by default
+#   bench/kernel_ab.sh [REV]      REPS=15, MIN_TIME=0.1 (seconds per repetition) by default
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 rev=${1:-HEAD}
@@ -24,5 +24,5 @@ build_kernel current "$repo/src/POLYHEDRON"
 build_kernel baseline "$work/baseline"
 g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
 g++ "$work"/*.o -lbenchmark -lpthread -o "$work/ab_bench"
-"$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time=0.1 --benchmark_enable_random_interleaving=true \
+"$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time="${MIN_TIME:-0.1}" --benchmark_enable_random_interleaving=true \
   --benchmark_format=csv 2>/dev/null | /usr/bin/python3 "$repo/bench/floor_table.py" --ab "$rev"

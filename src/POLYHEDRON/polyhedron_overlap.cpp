@@ -119,48 +119,30 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
   if (!clip_by_planes(x, y, clip_b ? rba : rab, clip_b ? centre_out_a_.data() : centre_out_b_.data(),
                       clip_b ? facing_a : facing_b, first_cut))
     return false;
-  const ClippedFace *faces = clipped_.data(), *faces_end = faces + nclipped_;
+  Integrals sums;
+  if (want & WANT_CONTACT)
+    integrate<true>(sums);
+  else
+    integrate<false>(sums);
+  if (!(sums.volume > 0.0)) return false;
+  out.volume = sums.volume;
 
-  // A reference point inside the intersection keeps the pyramid heights small and accurate.
-  double total_area = 0.0;
-  Vec3 ref = Vec3::Zero();
-  for (const ClippedFace *c = faces; c != faces_end; ++c) {
-    total_area += c->area;
-    ref += c->area * c->centroid;
-  }
-  ref /= total_area;
-
-  // volume and its first moment; in x's frame dV/dx_x and the rotational gradients about x's and
-  // y's centres
-  double volume = 0.0;
-  Vec3 moment = Vec3::Zero(), grad = Vec3::Zero(), rot_x = Vec3::Zero(), rot_y = Vec3::Zero();
-  for (const ClippedFace *c = faces; c != faces_end; ++c) {
-    const double pyramid = c->area * (c->offset - c->normal.dot(ref)) / 3.0;
-    volume += pyramid;
-    moment += pyramid * (0.75 * (c->centroid - ref));
-    if (c->own) grad += c->area * c->normal;
-    if (want & WANT_TORQUE) {
-      if (c->own)
-        rot_x += c->area * c->centroid.cross(c->normal);
-      else
-        rot_y += c->area * (c->centroid - t).cross(c->normal);
-    }
-  }
-  if (!(volume > 0.0)) return false;
-  out.volume = volume;
-
+  // The whole surface of x ∩ y has zero total area vector and zero total moment of its area
+  // vectors, so y's faces give minus x's: dV/dθ_y about y's centre t is -rot_x + t × grad.
+  const Vec3 &grad = sums.grad, &rot_x = sums.rot_x;
   const Mat3 &rx = clip_b ? rb : ra;
   if (want & WANT_TORQUE) {
+    const Vec3 rot_y = t.cross(grad) - rot_x;
     out.grad_rotA = rx * (clip_b ? rot_y : rot_x);
     out.grad_rotB = rx * (clip_b ? rot_x : rot_y);
   }
   const Vec3 grad_xa = rx * (clip_b ? -grad : grad);
   if (want & WANT_GRADIENT) out.grad_xA = grad_xa;
   if (want & WANT_CONTACT) {
-    out.centroid = (clip_b ? pb.x : pa.x) + rx * (ref + moment / volume);
+    out.centroid = (clip_b ? pb.x : pa.x) + rx * (sums.ref + sums.moment / sums.volume);
     out.area = grad.norm();
     if (out.area > 0.0) {
-      out.depth = volume / out.area;
+      out.depth = sums.volume / out.area;
       out.normal = grad_xa / out.area;
       out.topology = classify(x, y, grad / out.area, out.area);
     } else {
@@ -195,11 +177,10 @@ void OverlapCalculator::reserve_for(const ConvexShape &a, const ConvexShape &b)
   ny_.resize(labels);
   dy_.resize(labels);
   order_.resize(labels);
-  clipped_.resize(labels);
+  rel_.resize(capacity_);
   leaving_.resize(labels, -1);
   face_area2_.resize(labels, 0.0);
-  face_centroid6_.resize(labels, Vec3::Zero());
-  apex_.resize(labels, -1);
+  faces_.resize(labels);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -306,8 +287,9 @@ bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &
     spare ^= 1;
     if (cull && radius == HUGE_VAL) bounding_sphere(poly, size, centre, radius);
   }
-  integrate_faces(poly, size);
-  return nclipped_ > 0;
+  poly_ = poly;
+  npoly_ = size;
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -399,46 +381,69 @@ void OverlapCalculator::link_caps(GraphVertex *poly, int first_new, int n)
 }
 
 /* ----------------------------------------------------------------------
-   area and centroid of every face of the clipped polytope into clipped_.
-   Slot s of vertex v is the edge v -> nbr[s] of face face[s], counter-
-   clockwise seen from outside, so each face is the fan of its edges about
-   the first of its vertices met (any point of a convex face will do), with
-   areas along the exact plane normal; no face needs to be walked.
+   volume, dV/dx_x and dV/dθ_x of the clipped polytope in one pass over its
+   vertex slots. Slot s of vertex v is the edge v -> nbr[s] of face face[s],
+   counter-clockwise seen from outside, so with every position taken
+   relative to ref (the vertex mean, inside) the edge and the projection of
+   ref onto the face's exact plane span a triangle of twice the area
+   n·(p1 × p2), signed; a face's triangles sum to its area whatever the
+   face's shape, and no face needs to be walked or stored. Summed per slot
+   (x frame, A_f, c_f, h_f: area, centroid, height of ref below the face):
+       V      = 1/3 Σ A_f h_f
+       grad   = Σ_{f of x} A_f n_f
+       rot_x  = Σ_{f of x} A_f c_f × n_f = ref × grad + 1/6 Σ tri2 (p1 + p2) × n
+   (c_f - ref - h_f n_f lies in the face, so its cross with n_f is the fan's).
+   With the contact geometry also the first moment about ref and each
+   face's area (faces_) for the topology.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::integrate_faces(const GraphVertex *poly, int size)
+template <bool CONTACT> void OverlapCalculator::integrate(Integrals &sums)
 {
   const ConvexShape &x = *x_;
-  const int nfx = (int) x.faces.size(), nlabels = nfx + nfy_;
+  const GraphVertex *poly = poly_;
+  const int size = npoly_, nfx = (int) x.faces.size();
+  Vec3 ref = Vec3::Zero();
+  for (int v = 0; v < size; ++v) ref += poly[v].pos;
+  ref /= (double) size;
+  Vec3 *rel = rel_.data();
+  for (int v = 0; v < size; ++v) rel[v] = poly[v].pos - ref;
+
+  const Vec3 *nx = x.normals.data(), *ny = ny_.data();
+  const double *dx = x.offsets.data(), *dy = dy_.data();
   double *area2 = face_area2_.data();
-  Vec3 *centroid6 = face_centroid6_.data();
-  int *apex = apex_.data();
-  for (int v = 0; v < size; ++v)
+  double volume6 = 0.0;
+  Vec3 grad2 = Vec3::Zero(), rot6 = Vec3::Zero(), moment24 = Vec3::Zero();
+  for (int v = 0; v < size; ++v) {
+    const Vec3 &p1 = rel[v];
     for (int s = 0; s < 3; ++s) {
       const int label = poly[v].face[s];
-      if (apex[label] < 0) {
-        apex[label] = v;    // the edges from the apex add nothing
-        continue;
+      const bool own = label < nfx;
+      const Vec3 &n = own ? nx[label] : ny[label - nfx];
+      const double height = (own ? dx[label] : dy[label - nfx]) - n.dot(ref);
+      const Vec3 &p2 = rel[poly[v].nbr[s]];
+      const double tri2 = n.dot(p1.cross(p2));
+      volume6 += tri2 * height;
+      if (own) {
+        grad2 += tri2 * n;
+        rot6 += tri2 * (p1 + p2).cross(n);
       }
-      const Vec3 &normal = label < nfx ? x.normals[label] : ny_[label - nfx];
-      const Vec3 &p0 = poly[apex[label]].pos, &p1 = poly[v].pos, &p2 = poly[poly[v].nbr[s]].pos;
-      const double tri2 = normal.dot((p1 - p0).cross(p2 - p0));
-      area2[label] += tri2;
-      centroid6[label] += tri2 * (p0 + p1 + p2);
+      if (CONTACT) {
+        moment24 += (tri2 * height) * (height * n + p1 + p2);
+        area2[label] += tri2;
+      }
     }
-  // in label order, putting each used label back to its reset state
-  nclipped_ = 0;
-  for (int label = 0; label < nlabels; ++label) {
-    if (apex[label] < 0) continue;
-    const double face_area2 = area2[label];
-    const Vec3 face_centroid6 = centroid6[label];
-    apex[label] = -1;
+  }
+  sums.volume = volume6 / 6.0;
+  sums.grad = 0.5 * grad2;
+  sums.rot_x = ref.cross(sums.grad) + rot6 / 6.0;
+  sums.ref = ref;
+  if (!CONTACT) return;
+  sums.moment = moment24 / 24.0;
+  // in label order, putting each label back to its reset state
+  nfaces_ = 0;
+  for (int label = 0; label < nfx + nfy_; ++label) {
+    if (area2[label] > 0.0) faces_[nfaces_++] = {label, 0.5 * area2[label]};
     area2[label] = 0.0;
-    centroid6[label] = Vec3::Zero();
-    if (!(face_area2 > 0.0)) continue;
-    const bool own = label < nfx;
-    clipped_[nclipped_++] = {own ? label : label - nfx, own, 0.5 * face_area2, face_centroid6 / (3.0 * face_area2),
-                             own ? x.normals[label] : ny_[label - nfx], own ? x.offsets[label] : dy_[label - nfx]};
   }
 }
 
@@ -449,12 +454,15 @@ void OverlapCalculator::integrate_faces(const GraphVertex *poly, int size)
 Topology OverlapCalculator::classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal,
                                      double area)
 {
+  const int nfx = (int) x.faces.size();
   faces_x_.clear();
   faces_y_.clear();
-  for (int i = 0; i < nclipped_; ++i) {
-    const ClippedFace &c = clipped_[i];
-    if (c.area * std::abs(c.normal.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
-      (c.own ? faces_x_ : faces_y_).push_back(c.face);
+  for (int i = 0; i < nfaces_; ++i) {
+    const auto [label, face_area] = faces_[i];
+    const bool own = label < nfx;
+    const Vec3 &n = own ? x.normals[label] : ny_[label - nfx];
+    if (face_area * std::abs(n.dot(normal)) > TOPOLOGY_AREA_FRACTION * area)
+      (own ? faces_x_ : faces_y_).push_back(own ? label : label - nfx);
   }
   if (faces_x_.empty() || faces_y_.empty()) return Topology::OTHER;
   return combine(feature_of(x, faces_x_), feature_of(y, faces_y_));

@@ -100,14 +100,13 @@ class OverlapCalculator {
   double volume(const ConvexShape &a, const Pose &pa, const ConvexShape &b, const Pose &pb);
 
  private:
-  // A face of x∩y, where x is the shape being clipped and y the one whose planes clip it.
-  struct ClippedFace {
-    int face;          // face index in its own shape
-    bool own;          // face of x (else a plane of y)
-    double area;
-    Vec3 centroid;     // x frame
-    Vec3 normal;       // x frame
-    double offset;     // plane offset, x frame
+  // Sums over the clipped polytope's surface, x frame.
+  struct Integrals {
+    double volume = 0.0;
+    Vec3 grad = Vec3::Zero();     // dV/dx_x
+    Vec3 rot_x = Vec3::Zero();    // dV/dθ_x about x's centre
+    Vec3 ref = Vec3::Zero();      // a point inside: the vertex mean
+    Vec3 moment = Vec3::Zero();   // first moment of the volume about ref (contact geometry only)
   };
   enum class Cut { NONE, CLIPPED, EMPTY };
 
@@ -121,7 +120,7 @@ class OverlapCalculator {
   static void bounding_sphere(const GraphVertex *poly, int size, Vec3 &centre, double &radius);
   template <class Distance> Cut clip(const GraphVertex *src, int &size, GraphVertex *dst, int label, Distance distance);
   void link_caps(GraphVertex *poly, int first_new, int n);
-  void integrate_faces(const GraphVertex *poly, int size);
+  template <bool CONTACT> void integrate(Integrals &sums);
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
@@ -141,11 +140,12 @@ class OverlapCalculator {
   std::vector<double> dist_;
   std::vector<int> remap_;
   std::vector<int> leaving_;                     // [face label]: new vertex where that face leaves the cut, or -1
-  std::vector<double> face_area2_;               // [face label]: twice the area of that face of the polytope
-  std::vector<Vec3> face_centroid6_;             // [face label]: 6 x its first area moment
-  std::vector<int> apex_;                        // [face label]: the vertex its fan starts from, or -1
-  std::vector<ClippedFace> clipped_;             // the first nclipped_ are the faces of x ∩ y
-  int nclipped_ = 0;
+  const GraphVertex *poly_ = nullptr;            // x ∩ y, npoly_ vertices
+  int npoly_ = 0;
+  std::vector<Vec3> rel_;                        // its vertices relative to their mean
+  std::vector<double> face_area2_;               // [face label]: twice the area of that face (contact only)
+  std::vector<std::pair<int, double>> faces_;    // the first nfaces_: (label, area) of x ∩ y's faces
+  int nfaces_ = 0;
   std::vector<int> faces_x_, faces_y_;           // faces carrying the contact, for its topology
 };
 
