@@ -235,7 +235,10 @@ double Jam::shear_modulus()
     }
     sum += -difference / (2.0 * SHEAR_STRAIN);
   }
+  // change_box maps the coordinates through the triclinic box's lamda frame and back, which moves
+  // some by an ulp: put them back once more in the orthogonal box
   input->one("change_box all ortho");
+  restore_particles(saved);
   return sum / 3.0;
 }
 
