@@ -3,6 +3,7 @@
 # one process on the same poses, benchmarks interleaved at random, the fastest of REPS repetitions
 # kept (on a shared machine the minimum is what the load leaves alone). Prints a markdown table.
 #   bench/kernel_ab.sh [REV]      REPS=15, MIN_TIME=0.1 (seconds per repetition) by default
+#   DIFF=1 bench/kernel_ab.sh REV  instead: how far the two kernels' answers are apart (ab_diff.cpp)
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 rev=${1:-HEAD}
@@ -22,6 +23,12 @@ build_kernel() {    # namespace source-dir
 }
 build_kernel current "$repo/src/POLYHEDRON"
 build_kernel baseline "$work/baseline"
+if [ -n "${DIFF:-}" ]; then    # the two kernels' answers compared instead of their times
+  g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_diff.cpp" -o "$work/ab_diff.o"
+  g++ "$work"/{current,baseline}_*.o "$work/ab_diff.o" -o "$work/ab_diff"
+  "$work/ab_diff"
+  exit
+fi
 g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
 g++ "$work"/*.o -lbenchmark -lpthread -o "$work/ab_bench"
 "$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time="${MIN_TIME:-0.1}" --benchmark_enable_random_interleaving=true \

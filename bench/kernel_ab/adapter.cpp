@@ -31,4 +31,16 @@ double overlap(int shape, const Frame &a, const Frame &b, bool gradients)
   return out.volume + out.grad_xA[0] + out.grad_rotA[0];
 }
 
+void fields(int shape, const Frame &a, const Frame &b, double *out)
+{
+  Overlap o;
+  calculator.compute(shapes[shape], Pose{a.x, a.q}, shapes[shape], Pose{b.x, b.q}, o, WANT_GRADIENT | WANT_TORQUE);
+  out[0] = o.volume;
+  for (int d = 0; d < 3; d++) {
+    out[1 + d] = o.grad_xA[d];
+    out[4 + d] = o.grad_rotA[d];
+    out[7 + d] = o.grad_rotB[d];
+  }
+}
+
 }    // namespace KERNEL_NS
