@@ -59,7 +59,7 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(false), stall_steps(STALL_STEPS), stall_drop(STALL_DROP)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP)
 {
 }
 

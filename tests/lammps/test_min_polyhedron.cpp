@@ -18,8 +18,8 @@ using ::testing::HasSubstr;
 
 namespace {
 
-// "polyhedron/newton krylov": polyhedron/newton with min_modify subproblem krylov
-const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton krylov", "polyhedron/fire"};
+// "polyhedron/newton exact": polyhedron/newton with min_modify subproblem exact (the default is krylov)
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/fire"};
 
 }    // namespace
 
@@ -30,9 +30,9 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
   void min_style()
   {
     const std::string style = GetParam();
-    const bool krylov = style == "polyhedron/newton krylov";
-    command("min_style " + (krylov ? std::string("polyhedron/newton") : style));
-    if (krylov) command("min_modify subproblem krylov");
+    const bool exact = style == "polyhedron/newton exact";
+    command("min_style " + (exact ? std::string("polyhedron/newton") : style));
+    if (exact) command("min_modify subproblem exact");
   }
 
   void cubes_in_box(double side)
