@@ -120,10 +120,13 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
                       clip_b ? facing_a : facing_b, first_cut))
     return false;
   Integrals sums;
+  // the torque and contact sums only where asked for
   if (want & WANT_CONTACT)
-    integrate<true>(sums);
+    integrate<true, true>(sums);
+  else if (want & WANT_TORQUE)
+    integrate<false, true>(sums);
   else
-    integrate<false>(sums);
+    integrate<false, false>(sums);
   if (!(sums.volume > 0.0)) return false;
   out.volume = sums.volume;
 
@@ -397,7 +400,7 @@ void OverlapCalculator::link_caps(GraphVertex *poly, int first_new, int n)
    face's area (faces_) for the topology.
 ------------------------------------------------------------------------- */
 
-template <bool CONTACT> void OverlapCalculator::integrate(Integrals &sums)
+template <bool CONTACT, bool TORQUE> void OverlapCalculator::integrate(Integrals &sums)
 {
   const ConvexShape &x = *x_;
   const GraphVertex *poly = poly_;
@@ -425,7 +428,7 @@ template <bool CONTACT> void OverlapCalculator::integrate(Integrals &sums)
       volume6 += tri2 * height;
       if (own) {
         grad2 += tri2 * n;
-        rot6 += tri2 * (p1 + p2).cross(n);
+        if (TORQUE) rot6 += tri2 * (p1 + p2).cross(n);
       }
       if (CONTACT) {
         moment24 += (tri2 * height) * (height * n + p1 + p2);
@@ -435,7 +438,7 @@ template <bool CONTACT> void OverlapCalculator::integrate(Integrals &sums)
   }
   sums.volume = volume6 / 6.0;
   sums.grad = 0.5 * grad2;
-  sums.rot_x = ref.cross(sums.grad) + rot6 / 6.0;
+  if (TORQUE) sums.rot_x = ref.cross(sums.grad) + rot6 / 6.0;
   sums.ref = ref;
   if (!CONTACT) return;
   sums.moment = moment24 / 24.0;

@@ -120,7 +120,7 @@ class OverlapCalculator {
   static void bounding_sphere(const GraphVertex *poly, int size, Vec3 &centre, double &radius);
   template <class Distance> Cut clip(const GraphVertex *src, int &size, GraphVertex *dst, int label, Distance distance);
   void link_caps(GraphVertex *poly, int first_new, int n);
-  template <bool CONTACT> void integrate(Integrals &sums);
+  template <bool CONTACT, bool TORQUE> void integrate(Integrals &sums);
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
