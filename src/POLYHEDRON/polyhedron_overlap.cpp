@@ -249,8 +249,8 @@ double OverlapCalculator::reach_past_plane(const ConvexShape &own, int facing, c
    x ∩ y as x clipped by y's planes (r: y's frame -> x's frame, x_out: x's
    centre outside each plane of y, which is also the plane's offset in x's
    frame, negated, since x's frame is centred on its centroid), taking
-   the planes that x's centre lies farthest outside first; the faces of the
-   result go to clipped_. False when the intersection is empty or flat.
+   the planes that x's centre lies farthest outside first; the result is
+   left in poly_ for integrate(). False when the intersection is empty.
 ------------------------------------------------------------------------- */
 
 bool OverlapCalculator::clip_by_planes(const ConvexShape &x, const ConvexShape &y, const Mat3 &r,
