@@ -520,6 +520,38 @@ TEST(PolyhedronOverlapGradients, SwappingTheParticlesChangesNoBit)
   EXPECT_GT(overlapping, 500);
 }
 
+TEST(PolyhedronOverlapCost, WhatIsNotAskedForIsNotComputedAndTheRestIsTheSameBits)
+{
+  // the cheaper calls skip the torque and contact sums; what they do compute must not depend on
+  // what they skip
+  std::mt19937_64 rng(13);
+  OverlapCalculator calc;
+  int overlapping = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const ConvexShape &a = platonic(NAMES[i % 5]), &b = platonic(NAMES[(i / 5) % 5]);
+    const Pose pa = random_pose_near(rng, 3.0);
+    const Pose pb{pa.x + random_pose_near(rng, a.circumradius + b.circumradius).x, PolyTest::random_rotation(rng)};
+    Overlap all, torques, gradient, volume;
+    const bool hit = calc.compute(a, pa, b, pb, all, WANT_ALL);
+    EXPECT_EQ(calc.compute(a, pa, b, pb, torques, WANT_GRADIENT | WANT_TORQUE), hit);
+    EXPECT_EQ(calc.compute(a, pa, b, pb, gradient, WANT_GRADIENT), hit);
+    EXPECT_EQ(calc.compute(a, pa, b, pb, volume, WANT_VOLUME), hit);
+    overlapping += hit;
+    for (const Overlap *o : {&torques, &gradient, &volume}) EXPECT_EQ(o->volume, all.volume);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(torques.grad_xA[k], all.grad_xA[k]);
+      EXPECT_EQ(gradient.grad_xA[k], all.grad_xA[k]);
+      EXPECT_EQ(torques.grad_rotA[k], all.grad_rotA[k]);
+      EXPECT_EQ(torques.grad_rotB[k], all.grad_rotB[k]);
+      EXPECT_EQ(gradient.grad_rotA[k], 0.0);
+      EXPECT_EQ(volume.grad_xA[k], 0.0);
+      EXPECT_EQ(torques.centroid[k], 0.0);
+    }
+    EXPECT_EQ(torques.topology, Topology::NONE);
+  }
+  EXPECT_GT(overlapping, 500);
+}
+
 TEST(PolyhedronOverlapCost, CallsAfterTheFirstOnTheSameShapesAllocateNothing)
 {
   std::vector<std::pair<Pose, Pose>> poses;
