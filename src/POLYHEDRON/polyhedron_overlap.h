@@ -25,8 +25,11 @@
    contributes its area A_f and centroid c_f; with a point r inside
        V         = 1/3 Σ_f A_f (d_f - n_f·r)       (d_f, n_f: exact face plane)
        dV/dx_x   = Σ_{f in x} A_f n_f              (outward normals)
-       dV/dθ_x   = Σ_{f in x} A_f (c_f - x_x) × n_f,  and for y with y's faces
-   Work happens in x's body frame, where its vertices are exact.
+       dV/dθ_x   = Σ_{f in x} A_f (c_f - x_x) × n_f,  and for y with y's faces,
+   which is t × dV/dx_x - dV/dθ_x since over the closed surface of x∩y the
+   area vectors and their moments sum to zero. All are summed in one pass
+   over the polytope's vertex slots, no face stored (integrate()). Work
+   happens in x's body frame, where its vertices are exact.
 
    Degeneracies: signed distances within SNAP_TOLERANCE of a plane count as
    zero and such vertices are kept. A plane that has no vertex strictly inside
