@@ -70,8 +70,8 @@ GROUPS = {
     # a run stopped early leaves the most solids with an interval
     "size400": [start(s, 400, 3.2e-5, k, engine={"subproblem": "krylov", "modulus": "no"})
                 for k in (1, 2, 3) for s in ("icosahedron", "dodecahedron", "octahedron", "cube", "tetrahedron")]
-    # two more cube starts: their nematic order spread too widely over three to say more (doc/study)
-    + [start("cube", 400, 3.2e-5, k, engine={"subproblem": "krylov", "modulus": "no"}) for k in (4, 5)],
+    # five more cube starts: their nematic order spread too widely over three to say more (doc/study)
+    + [start("cube", 400, 3.2e-5, k, engine={"subproblem": "krylov", "modulus": "no"}) for k in range(4, 9)],
     "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
     "accuracy": [accuracy_start(v, k) for v in VARIANTS for k in range(1, 12)],
 }
