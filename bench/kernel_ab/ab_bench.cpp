@@ -3,6 +3,7 @@
 // (separated inside the cutoff, touching V/V_p 1e-6..1e-3, deep V/V_p >= 0.1, 256 poses each, as
 // in bench_overlap), V, grad V and both torques.
 #include "adapter.h"
+#include "poses.h"
 
 #include <benchmark/benchmark.h>
 
@@ -12,15 +13,8 @@
 
 namespace {
 
-const char *SOLIDS[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
 enum Regime { SEPARATED, TOUCHING, DEEP };
 const char *REGIMES[] = {"separated", "touching", "deep"};
-
-Eigen::Quaterniond random_rotation(std::mt19937_64 &rng)
-{
-  std::normal_distribution<double> normal;
-  return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
-}
 
 bool in_regime(double v, Regime r)
 {

@@ -1,26 +1,15 @@
 // How far the working tree's overlap kernel's answers are from another version's
-// (bench/kernel_diff.sh builds and runs it): per solid, 200000 random poses with B's centre
+// (DIFF=1 bench/kernel_ab.sh builds and runs it): per solid, 200000 random poses with B's centre
 // within the bounding-sphere cutoff; the largest relative difference of V (above and below
 // V = 1e-6), of grad V (relative to |grad V|) and of the torques (relative to |grad V| R), and the
 // poses where only one of the two finds an overlap.
 #include "adapter.h"
+#include "poses.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-namespace {
-
-const char *SOLIDS[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
-
-Eigen::Quaterniond random_rotation(std::mt19937_64 &rng)
-{
-  std::normal_distribution<double> normal;
-  return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
-}
-
-}    // namespace
 
 int main()
 {
