@@ -1,10 +1,12 @@
-// Cost per pair of the overlap kernel in three regimes (separated inside the cutoff, touching
-// overlaps typical of jamming, deep overlaps), of the qhull oracle, and of two work floors on the
-// same poses in the same run: F1, the pose transform and one plane test of B's centre per face of
+// Cost per pair of the overlap kernel in three regimes of random poses (separated inside the
+// cutoff, touching overlaps typical of jamming, deep overlaps) and in "packing", the pairs of an
+// example's final packing in their natural mix (packing_pairs.h), of the qhull oracle, and of two
+// work floors on the same poses in the same run: F1, the pose transform and one plane test of B's centre per face of
 // A; F2, all of B's vertices moved into A's frame and each tested against every plane of A.
 // Run: build/bench/bench_overlap --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "polyhedron_overlap.h"
 #include "../tests/kernel/shape_corpus.h"
+#include "packing_pairs.h"
 
 #include <benchmark/benchmark.h>
 
@@ -16,8 +18,9 @@ using namespace PolyGeom;
 
 namespace {
 
-enum Regime { SEPARATED, TOUCHING, DEEP };
-const char *REGIME_NAMES[] = {"separated", "touching", "deep"};
+enum Regime { SEPARATED, TOUCHING, DEEP, PACKING };
+const char *REGIME_NAMES[] = {"separated", "touching", "deep", "packing"};
+const char *SOLIDS[] = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"};
 
 struct PosePair {
   Pose a, b;
@@ -33,12 +36,25 @@ bool in_regime(double v, Regime r)
   return false;
 }
 
-// 256 random poses of the pair in the regime, B's centre within the bounding-sphere cutoff.
+// the pairs of the solid's example packing
+std::vector<PosePair> packing_poses(const std::string &name)
+{
+  const int solid = (int) (std::find(std::begin(SOLIDS), std::end(SOLIDS), name) - std::begin(SOLIDS));
+  std::vector<PosePair> list;
+  const std::string file = PackingBench::data_file(POLYHEDRON_EXAMPLES_DIR, solid);
+  for (const auto &p : PackingBench::packing_pairs(file, 2.0 * PolyTest::platonic(name).circumradius))
+    list.push_back({{p.xa, p.qa}, {p.xb, p.qb}});
+  return list;
+}
+
+// 256 random poses of the pair in the regime, B's centre within the bounding-sphere cutoff, or
+// the pairs of its packing.
 const std::vector<PosePair> &poses(const std::string &na, const std::string &nb, Regime r)
 {
   static std::map<std::string, std::vector<PosePair>> cache;
   auto &list = cache[na + nb + REGIME_NAMES[r]];
   if (!list.empty()) return list;
+  if (r == PACKING) return list = packing_poses(na);
   const ConvexShape &a = PolyTest::platonic(na), &b = PolyTest::platonic(nb);
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
@@ -59,7 +75,10 @@ const std::vector<PosePair> &poses(const std::string &na, const std::string &nb,
 template <class Work> void over_poses(benchmark::State &state, const std::vector<PosePair> &list, Work work)
 {
   std::size_t i = 0;
-  for (auto _ : state) work(list[i++ & 255]);
+  for (auto _ : state) {
+    work(list[i]);
+    if (++i == list.size()) i = 0;
+  }
 }
 
 void BM_Kernel(benchmark::State &state, std::string na, std::string nb, Regime r, unsigned want)
@@ -122,13 +141,13 @@ void BM_FloorF2(benchmark::State &state, std::string na, std::string nb, Regime 
 }
 
 const int REGISTERED = [] {
-  for (const char *name : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"})
-    for (Regime r : {SEPARATED, TOUCHING, DEEP}) {
+  for (const char *name : SOLIDS)
+    for (Regime r : {SEPARATED, TOUCHING, DEEP, PACKING}) {
       const std::string tag = std::string(name) + "/" + REGIME_NAMES[r];
       benchmark::RegisterBenchmark(("kernel/" + tag).c_str(), BM_Kernel, name, name, r, WANT_GRADIENT | WANT_TORQUE);
       benchmark::RegisterBenchmark(("volume_only/" + tag).c_str(), BM_Kernel, name, name, r, WANT_VOLUME);
       benchmark::RegisterBenchmark(("with_contact/" + tag).c_str(), BM_Kernel, name, name, r, WANT_ALL);
-      if (r != SEPARATED) benchmark::RegisterBenchmark(("qhull_oracle/" + tag).c_str(), BM_QhullOracle, name, name, r);
+      if (r == TOUCHING || r == DEEP) benchmark::RegisterBenchmark(("qhull_oracle/" + tag).c_str(), BM_QhullOracle, name, name, r);
       benchmark::RegisterBenchmark(("floor_f1/" + tag).c_str(), BM_FloorF1, name, name, r);
       benchmark::RegisterBenchmark(("floor_f2/" + tag).c_str(), BM_FloorF2, name, name, r);
     }

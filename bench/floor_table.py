@@ -8,7 +8,7 @@ import csv
 import sys
 
 SOLIDS = ["tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"]
-REGIMES = ["separated", "touching", "deep"]
+REGIMES = ["separated", "touching", "deep", "packing"]
 
 
 def fastest(stream):
@@ -21,12 +21,12 @@ def fastest(stream):
 
 
 def floor_tables(best):
-    print("| pair | separated | touching | deep | qhull touching | ratio | qhull deep | ratio |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    print("| pair | separated | touching | deep | packing | qhull touching | ratio | qhull deep | ratio |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for solid in SOLIDS:
         k = [best[f"kernel/{solid}/{regime}"] for regime in REGIMES]
-        q = [best[f"qhull_oracle/{solid}/{regime}"] for regime in REGIMES[1:]]
-        print(f"| {solid} | {k[0]:.0f} ns | {k[1]:.0f} ns | {k[2]:.0f} ns | {q[0] / 1000:.1f} us | {q[0] / k[1]:.0f}x "
+        q = [best[f"qhull_oracle/{solid}/{regime}"] for regime in ("touching", "deep")]
+        print(f"| {solid} | {k[0]:.0f} ns | {k[1]:.0f} ns | {k[2]:.0f} ns | {k[3]:.0f} ns | {q[0] / 1000:.1f} us | {q[0] / k[1]:.0f}x "
               f"| {q[1] / 1000:.1f} us | {q[1] / k[2]:.0f}x |")
     print()
     print("| pair | regime | kernel | F1 | F2 | kernel / F1 | kernel / F2 |")

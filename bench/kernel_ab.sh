@@ -29,7 +29,8 @@ if [ -n "${DIFF:-}" ]; then    # the two kernels' answers compared instead of th
   "$work/ab_diff"
   exit
 fi
-g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
+g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -DEXAMPLES_DIR="\"$repo/examples/jam\"" \
+  -c "$repo/bench/kernel_ab/ab_bench.cpp" -o "$work/ab_bench.o"
 g++ "$work"/*.o -lbenchmark -lpthread -o "$work/ab_bench"
 "$work/ab_bench" --benchmark_repetitions="$reps" --benchmark_min_time="${MIN_TIME:-0.1}" --benchmark_enable_random_interleaving=true \
   --benchmark_format=csv 2>/dev/null | /usr/bin/python3 "$repo/bench/floor_table.py" --ab "$rev"
