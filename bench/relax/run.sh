@@ -2,8 +2,9 @@
 # Relaxation benchmark: the same near-jamming states relaxed by min_style cg (line forcezero),
 # polyhedron/fire and polyhedron/newton, back to back on one machine, one rank.
 # usage: bench/relax/run.sh OUT_DIR [shape:N ...]   (default: the five solids at N = 25, tetrahedron:100)
-#        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; krylov is
-#        polyhedron/newton with min_modify subproblem krylov)
+#        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; newton is
+#        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
+#        trust sphere; diagonal is krylov with min_modify trust diagonal 0.01)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
@@ -46,16 +47,17 @@ PY
     for name in ${STYLES:-cg fire newton}; do
       tag=$shape-$n-$step-$name
       [ -f "$out/trace/$tag.log" ] && grep -q "^RELAXED" "$out/trace/$tag.log" && continue
-      subproblem=exact
+      subproblem=exact trust=sphere
       case $name in
         cg) style=cg etol=1e-12 ftol=0 every=10 ;;
         fire) style=polyhedron/fire etol=0 ftol=1e-10 every=100 ;;
         newton) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 ;;
         krylov) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov ;;
+        diagonal) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal ;;
       esac
       "$lmp" -in "$here/in.relax" -var snapshot "$snapshot" -var scale "$scale" -var style "$style" -var dt 0.1 \
         -var etol $etol -var ftol $ftol -var maxeval "$(cap_for "$n")" -var every $every \
-        -var subproblem $subproblem -log "$out/trace/$tag.log" -screen none
+        -var subproblem $subproblem -var trust $trust -log "$out/trace/$tag.log" -screen none
     done
   done <<< "$steps"
 done

@@ -59,12 +59,13 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(0.0)
 {
 }
 
 /* ----------------------------------------------------------------------
-   min_modify subproblem exact|krylov, min_modify stall steps drop
+   min_modify subproblem exact|krylov, min_modify stall steps drop,
+   min_modify trust sphere|diagonal floor
 ------------------------------------------------------------------------- */
 
 int MinPolyhedronNewton::modify_param(int narg, char **arg)
@@ -88,6 +89,21 @@ int MinPolyhedronNewton::modify_param(int narg, char **arg)
       error->all(FLERR, "min_modify stall {} {}: the relative energy drop must be in [0, 1)", arg[1], arg[2]);
     stall_steps = steps;
     stall_drop = drop;
+    return 3;
+  }
+  if (strcmp(arg[0], "trust") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify trust", error);
+    if (strcmp(arg[1], "sphere") == 0) {
+      trust_floor = 0.0;
+      return 2;
+    }
+    if (strcmp(arg[1], "diagonal") != 0)
+      error->all(FLERR, "min_modify trust {}: unknown trust region, expected sphere or diagonal", arg[1]);
+    if (narg < 3) utils::missing_cmd_args(FLERR, "min_modify trust diagonal", error);
+    const double floor = utils::numeric(FLERR, arg[2], false, lmp);
+    if (!(floor > 0.0 && floor <= 1.0))
+      error->all(FLERR, "min_modify trust diagonal {}: the floor must be in (0, 1]", arg[2]);
+    trust_floor = floor;
     return 3;
   }
   return 0;
@@ -126,8 +142,9 @@ void MinPolyhedronNewton::setup_style()
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
   if (comm->me == 0)
-    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {}\n",
-                   dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop);
+    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {}\n",
+                   dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop,
+                   trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -208,24 +225,18 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
 {
   double header[4] = {0.0, 0.0, 0.0, 0.0};    // solved, predicted drop, length, saddle
   if (comm->me == 0) {
-    if (!model) {
-      const double zero_mode_shift = ZERO_MODE_SHIFT * mean_diagonal();
-      if (krylov)
-        model = std::make_unique<PolyGeom::KrylovTrustRegionModel>(hessian, gradient, zero_mode_shift, saddle_shift);
-      else
-        model = std::make_unique<PolyGeom::TrustRegionModel>(hessian, gradient, zero_mode_shift, saddle_shift);
-      if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
-    }
+    if (!model) build_model();
     if (model->solvable()) {
       PolyGeom::TrustRegionStep trust = model->step(radius);
       Eigen::VectorXd &p = trust.p;
+      if (trust_floor > 0.0) p = p.cwiseQuotient(weight);
       const double largest = p.cwiseAbs().maxCoeff();
       if (largest > dmax) p *= dmax / largest;
       header[0] = 1.0;
       header[1] = PolyGeom::model_drop(hessian, gradient, p);    // of the step as capped
       // in the units of Min's energies, which follow thermo_modify norm
       if (output->thermo->normflag) header[1] /= (double) atom->natoms;
-      header[2] = p.norm();
+      header[2] = trust_floor > 0.0 ? p.cwiseProduct(weight).norm() : p.norm();    // in the trust region's norm
       header[3] = model->indefinite() ? 1.0 : 0.0;
       Eigen::Map<Eigen::VectorXd>(step.data(), ndof) = p;
     }
@@ -238,6 +249,37 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
   length = header[2];
   indefinite = header[3] != 0.0;
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   the quadratic model of the last Hessian, on rank 0. With trust diagonal
+   the trust region is the ellipsoid |W p| <= radius, W_k = sqrt(H_kk /
+   mean H_kk) (at least sqrt(floor)): a stiff dof, such as the normal of a
+   shallow face-face contact beside soft vertex-face ones, is trusted as
+   far as its stiffness allows, not as far as the softest, whose moves the
+   sphere then caps. The model is solved in w = W p, where the region is a
+   sphere again: H -> W^-1 H W^-1, g -> W^-1 g.
+------------------------------------------------------------------------- */
+
+void MinPolyhedronNewton::build_model()
+{
+  const double mean = mean_diagonal();
+  const double zero_mode_shift = ZERO_MODE_SHIFT * mean;
+  const Eigen::SparseMatrix<double> *h = &hessian;
+  const Eigen::VectorXd *g = &gradient;
+  if (trust_floor > 0.0) {
+    weight = (hessian.diagonal().cwiseMax(trust_floor * mean) / mean).cwiseSqrt();
+    const Eigen::VectorXd inverse = weight.cwiseInverse();
+    weighted_hessian = inverse.asDiagonal() * hessian * inverse.asDiagonal();
+    weighted_gradient = inverse.cwiseProduct(gradient);
+    h = &weighted_hessian;
+    g = &weighted_gradient;
+  }
+  if (krylov)
+    model = std::make_unique<PolyGeom::KrylovTrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift);
+  else
+    model = std::make_unique<PolyGeom::TrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift);
+  if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
 }
 
 /* ----------------------------------------------------------------------
@@ -386,7 +428,9 @@ bool MinPolyhedronNewton::at_saddle()
 
 double MinPolyhedronNewton::smallest_radius() const
 {
-  return DBL_EPSILON * MAX(MAX(domain->xprd, domain->yprd), domain->zprd);
+  // in the trust region's norm no dof weighs less than sqrt(trust_floor)
+  const double lightest = trust_floor > 0.0 ? sqrt(trust_floor) : 1.0;
+  return lightest * DBL_EPSILON * MAX(MAX(domain->xprd, domain->yprd), domain->zprd);
 }
 
 /* ---------------------------------------------------------------------- */

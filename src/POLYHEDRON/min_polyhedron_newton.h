@@ -41,7 +41,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
 
  private:
   int ndof;                    // 6 per particle, by atom ID
-  double radius;               // trust radius (2-norm over all dofs)
+  double radius;               // trust radius (2-norm over all dofs, weighted with trust diagonal)
   bigint hessians;             // Hessians built in this minimization
   bigint factorizations;       // of shifted Hessians, on rank 0
   bigint saddles;              // of them, indefinite ones
@@ -54,6 +54,10 @@ class MinPolyhedronNewton : public MinPolyhedron {
   std::vector<double> step, triplets;                // step: all dofs, everywhere
   Eigen::VectorXd gradient;                          // rank 0
   Eigen::SparseMatrix<double> hessian;               // rank 0
+  double trust_floor;          // min_modify trust diagonal: no dof's weight below sqrt of it; 0: a sphere
+  Eigen::VectorXd weight;                            // rank 0: each dof's weight in the trust region's norm
+  Eigen::SparseMatrix<double> weighted_hessian;      // rank 0: H and g in the weighted coordinates
+  Eigen::VectorXd weighted_gradient;
   bool krylov;                 // min_modify subproblem krylov: the model in a Krylov space of one factorization
   int stall_steps;             // min_modify stall: accepted steps in a row that must halve the residual or
   double stall_drop;           // lower the energy by stall_drop of itself (0 steps: never stalled)
@@ -63,6 +67,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   void gather_gradient();
   void gather_hessian();
   bool solve_step(double &predicted, double &length);
+  void build_model();
   double mean_diagonal() const;
   void update_radius(double rho, double length);
   void drop_model();

@@ -18,8 +18,9 @@ using ::testing::HasSubstr;
 
 namespace {
 
-// "polyhedron/newton exact": polyhedron/newton with min_modify subproblem exact (the default is krylov)
-const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/fire"};
+// "polyhedron/newton exact": polyhedron/newton with min_modify subproblem exact (the default is
+// krylov); "polyhedron/newton diagonal": with min_modify trust diagonal 0.01 (the default is sphere)
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton diagonal", "polyhedron/fire"};
 
 }    // namespace
 
@@ -30,9 +31,9 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
   void min_style()
   {
     const std::string style = GetParam();
-    const bool exact = style == "polyhedron/newton exact";
-    command("min_style " + (exact ? std::string("polyhedron/newton") : style));
-    if (exact) command("min_modify subproblem exact");
+    command("min_style " + (newton() ? std::string("polyhedron/newton") : style));
+    if (style == "polyhedron/newton exact") command("min_modify subproblem exact");
+    if (style == "polyhedron/newton diagonal") command("min_modify trust diagonal 0.01");
   }
 
   void cubes_in_box(double side)
@@ -226,6 +227,10 @@ TEST_P(MinPolyhedron, Refusals)
     EXPECT_THAT(error_of("min_modify stall -1 0.1"), HasSubstr("min_modify stall -1: the number of steps must be >= 0"));
     EXPECT_THAT(error_of("min_modify stall 10 1.5"), HasSubstr("min_modify stall 10 1.5: the relative energy drop"));
     EXPECT_THAT(error_of("min_modify stall 10"), HasSubstr("min_modify stall"));
+    EXPECT_THAT(error_of("min_modify trust cube"), HasSubstr("min_modify trust cube: unknown trust region"));
+    EXPECT_THAT(error_of("min_modify trust diagonal 0"), HasSubstr("min_modify trust diagonal 0: the floor must be in (0, 1]"));
+    EXPECT_THAT(error_of("min_modify trust diagonal 2"), HasSubstr("min_modify trust diagonal 2: the floor"));
+    EXPECT_THAT(error_of("min_modify trust diagonal"), HasSubstr("min_modify trust diagonal"));
     command("fix hold all setforce 0.0 0.0 0.0");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("cannot honour fix hold (setforce)"));
     command("unfix hold");
@@ -251,4 +256,4 @@ std::string style_name(const ::testing::TestParamInfo<const char *> &info)
 }    // namespace
 
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES), style_name);
-INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1]), style_name);
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2]), style_name);
