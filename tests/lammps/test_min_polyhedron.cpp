@@ -18,9 +18,10 @@ using ::testing::HasSubstr;
 
 namespace {
 
-// "polyhedron/newton exact": polyhedron/newton with min_modify subproblem exact (the default is
-// krylov); "polyhedron/newton diagonal": with min_modify trust diagonal 0.01 (the default is sphere)
-const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton diagonal", "polyhedron/fire"};
+// polyhedron/newton with the words after it as settings: "exact", min_modify subproblem exact (the
+// default is krylov); "diagonal", min_modify trust diagonal 0.01 (the default is sphere)
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton diagonal",
+                        "polyhedron/newton exact diagonal", "polyhedron/fire"};
 
 }    // namespace
 
@@ -32,8 +33,8 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
   {
     const std::string style = GetParam();
     command("min_style " + (newton() ? std::string("polyhedron/newton") : style));
-    if (style == "polyhedron/newton exact") command("min_modify subproblem exact");
-    if (style == "polyhedron/newton diagonal") command("min_modify trust diagonal 0.01");
+    if (style.find(" exact") != std::string::npos) command("min_modify subproblem exact");
+    if (style.find(" diagonal") != std::string::npos) command("min_modify trust diagonal 0.01");
   }
 
   void cubes_in_box(double side)
@@ -256,4 +257,4 @@ std::string style_name(const ::testing::TestParamInfo<const char *> &info)
 }    // namespace
 
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES), style_name);
-INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2]), style_name);
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2], STYLES[3]), style_name);
