@@ -5,6 +5,7 @@
 #        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; newton is
 #        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
 #        trust sphere; diagonal is krylov with min_modify trust diagonal 0.01)
+#        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
@@ -13,7 +14,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-lmp=$repo/build/lmp
+lmp=${LMP:-$repo/build/lmp}
 out=$(mkdir -p "$1" && cd "$1" && pwd)
 shift
 systems=("$@")

@@ -31,6 +31,8 @@ constexpr double BOUNDARY_SLACK = 1.25;
 // a Krylov vector that keeps less than this of its length after orthogonalization adds nothing
 constexpr double INVARIANT_RATIO = 1.0e-12;
 constexpr int BISECTIONS = 200;
+// a pole within this fraction of the present one is the same pole
+constexpr double POLE_RESOLUTION = 0.1;
 
 // CHOLMOD (SuiteSparse 5) runs the scatter loops of its supernodal factorization on a hard-coded 4
 // OpenMP threads whatever OMP_NUM_THREADS says; beside other MPI ranks on the same cores that is
@@ -327,6 +329,7 @@ KrylovTrustRegionModel::KrylovTrustRegionModel(const Sparse &hessian, const Eige
       if (shift_ > largest) return;
   }
   solvable_ = true;
+  pole_ = shift_;
   const Eigen::Index n = g_.size();
   basis_.resize(n, KRYLOV_MAX);
   h_basis_.resize(n, KRYLOV_MAX);
@@ -385,6 +388,39 @@ bool KrylovTrustRegionModel::grow()
   }
   newest_ = v / after;
   add_direction(newest_);
+  pole_vectors_++;
+  return true;
+}
+
+// the pole moves to the shift mu of an unresolved step (where H + mu I is not positive definite,
+// the projection having missed some of H's negative curvature: up in doublings until it is, at
+// most to the present pole) and (H + mu I)^-1 of the step's residual joins the space; false where
+// no pole is left, the space is full, or the pole would not move
+bool KrylovTrustRegionModel::move_pole(double mu, const Eigen::VectorXd &residual)
+{
+  if (poles_ == MAX_POLES || dimension_ == KRYLOV_MAX) return false;
+  double sigma = std::max(mu, zero_mode_shift_);
+  if (std::fabs(sigma - pole_) <= POLE_RESOLUTION * pole_) return false;
+  while (!factor_.factor(sigma)) {
+    sigma *= 2.0;
+    if (sigma >= pole_) {
+      factor_.factor(pole_);    // positive definite: the pole it was
+      poles_ = MAX_POLES;
+      return false;
+    }
+  }
+  pole_ = sigma;
+  poles_++;
+  pole_vectors_ = 0;
+  Eigen::VectorXd v = factor_.solve(residual);
+  const double before = v.norm();
+  orthogonalize(v);
+  const double after = v.norm();
+  if (!(after > INVARIANT_RATIO * before)) return false;
+  newest_ = v / after;
+  add_direction(newest_);
+  pole_vectors_ = 1;
+  exhausted_ = false;
   return true;
 }
 
@@ -445,8 +481,14 @@ TrustRegionStep KrylovTrustRegionModel::step(double radius)
     const Eigen::VectorXd h = subspace_step(radius, step.shift, step.boundary);
     const auto q = basis_.leftCols(dimension_);
     step.p = q * h;
-    const double residual = (h_basis_.leftCols(dimension_) * h + step.shift * step.p + g_).norm();
-    if (residual <= tolerance || !grow()) break;
+    const Eigen::VectorXd residual = h_basis_.leftCols(dimension_) * h + step.shift * step.p + g_;
+    step.resolved = residual.norm() <= tolerance;
+    if (step.resolved) break;
+    const bool patient = pole_vectors_ < POLE_PATIENCE;
+    if (patient && grow()) continue;
+    if (move_pole(step.shift, residual)) continue;
+    if (!patient && grow()) continue;
+    break;
   }
   step.predicted = model_drop(h_, g_, step.p);
   return step;

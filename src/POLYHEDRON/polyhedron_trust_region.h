@@ -13,11 +13,15 @@
 
    Two ways to solve it: TrustRegionModel, exactly, by Newton's iteration
    on the shift (one factorization of H + mu I per try); KrylovTrustRegionModel,
-   in the span of g, M^-1 g, M^-2 g, ... for one factored M = H + mu_0 I
+   in the span of g, M^-1 g, M^-2 g, ... for a factored M = H + sigma I
    (a rational Krylov space: it holds the Newton step, the steepest descent
    and the soft modes that decide the boundary steps), where every radius is
    a small dense problem; it grows until the full residual of the step is
-   below KRYLOV_TOLERANCE of |g|.
+   below KRYLOV_TOLERANCE of |g|. Where the step's shift mu lies far from
+   the pole sigma, powers of M^-1 resolve it slowly (near jamming, 40
+   vectors left residuals of 0.2 |g|, and relaxations stalled that the
+   exact solver finished); the pole then moves to mu, whose first vector,
+   (H + mu I)^-1 of the residual, would alone make the step exact.
 ------------------------------------------------------------------------- */
 
 #ifndef POLYHEDRON_TRUST_REGION_H
@@ -35,6 +39,7 @@ struct TrustRegionStep {
   double predicted = 0.0;      // -m(p), the energy drop the model predicts
   double shift = 0.0;          // mu of (H + mu I) p = -g
   bool boundary = false;       // radius <= |p| <= 1.25 radius (the radius is a heuristic: a few factorizations fewer)
+  bool resolved = true;        // Krylov: |(H + mu I) p + g| met KRYLOV_TOLERANCE of |g|
 };
 
 // Factor of H + mu I for varying mu on one symbolic analysis; a factorization fails exactly when
@@ -112,14 +117,18 @@ class TrustRegionModel : public TrustRegionSubproblem {
   void remember_boundary(double radius, TrustRegionStep &step);
 };
 
-// The same subproblem in a rational Krylov space of one factored H + mu_0 I (mu_0: the zero-mode
-// shift, or for an indefinite H the first positive-definite one up in decades from the last
-// Hessian's), with H's lowest mode (inverse iteration) added where H is indefinite.
+// The same subproblem in a rational Krylov space of factored H + sigma I: first sigma = mu_0 (the
+// zero-mode shift, or for an indefinite H the first positive-definite one up in decades from the
+// last Hessian's), with H's lowest mode (inverse iteration) added where H is indefinite; after
+// POLE_PATIENCE vectors of one pole that leave a step unresolved, the step's shift (at most
+// MAX_POLES poles in all).
 class KrylovTrustRegionModel : public TrustRegionSubproblem {
  public:
   // the step's residual |(H + mu I) p + g| this far below |g| ends the space's growth
   static constexpr double KRYLOV_TOLERANCE = 1.0e-3;
-  static constexpr int KRYLOV_MAX = 40;    // largest space
+  static constexpr int KRYLOV_MAX = 60;    // largest space
+  static constexpr int POLE_PATIENCE = 8;
+  static constexpr int MAX_POLES = 4;
   KrylovTrustRegionModel(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
                          double zero_mode_shift, double shift_hint = 0.0);
   bool solvable() const override { return solvable_; }
@@ -136,8 +145,9 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
   ShiftedFactor factor_;
   double zero_mode_shift_;
   bool solvable_ = false, indefinite_ = false, exhausted_ = false;
-  double shift_ = 0.0;
-  int dimension_ = 0;
+  double shift_ = 0.0;                      // mu_0
+  double pole_ = 0.0;                       // sigma, the shift of factor_ now
+  int dimension_ = 0, poles_ = 1, pole_vectors_ = 0;    // vectors from the present pole
   Eigen::MatrixXd basis_, h_basis_;         // orthonormal columns Q and H Q, KRYLOV_MAX wide
   Eigen::VectorXd newest_;                  // the last vector of g's Krylov sequence
   Eigen::MatrixXd projected_;               // Q^T H Q in its top left dimension_ x dimension_ block
@@ -147,6 +157,7 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
   void orthogonalize(Eigen::VectorXd &v) const;
   void add_direction(const Eigen::VectorXd &unit);
   bool grow();
+  bool move_pole(double mu, const Eigen::VectorXd &residual);
   Eigen::VectorXd subspace_step(double radius, double &mu, bool &boundary) const;
 };
 

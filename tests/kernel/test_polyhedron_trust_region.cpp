@@ -378,3 +378,33 @@ TEST(KrylovTrustRegionStep, NonFiniteHessiansAreNotSolved)
   PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT);
   EXPECT_FALSE(model.solvable());
 }
+
+TEST(KrylovTrustRegionStep, AStepFarFromThePoleMovesThePoleUntilItIsResolved)
+{
+  // 400 eigenvalues over ten decades and one negative one, like a Hessian near jamming; the hint
+  // starts the pole at 1, far above the shifts of the boundary steps (1e-4 to 1e-2 here), where
+  // powers of (H + I)^-1 resolve the soft modes only after many more vectors than the space holds
+  const int n = 400;
+  Eigen::VectorXd spectrum(n);
+  for (int i = 0; i < n; i++) spectrum[i] = std::pow(10.0, -8.0 + 10.0 * i / (n - 1));
+  spectrum[0] = -1.0e-5;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 41);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0) * 1.0e-3;
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT, 1.0);
+  TrustRegionModel exact(hs, g, ZERO_MODE_SHIFT);
+  ASSERT_TRUE(model.solvable());
+  EXPECT_TRUE(model.indefinite());
+  const long first = model.factorizations();
+  for (double radius : {0.3, 1.0, 0.1}) {
+    const TrustRegionStep step = model.step(radius), reference = exact.step(radius);
+    EXPECT_TRUE(step.resolved) << radius;
+    expect_global_solution(h, g, -1.0e-5, step, radius, ZERO_MODE_SHIFT);
+    EXPECT_GE(step.predicted, 0.999 * model_drop(h, g, reference.p * std::min(1.0, radius / reference.p.norm())))
+        << radius;
+  }
+  // the pole moved (one factorization per move, and any doublings up from a shift the projection
+  // underestimated), within the bound on poles
+  EXPECT_GT(model.factorizations(), first);
+  EXPECT_LE(model.dimension(), PolyGeom::KrylovTrustRegionModel::KRYLOV_MAX);
+}
