@@ -373,23 +373,28 @@ void KrylovTrustRegionModel::add_direction(const Eigen::VectorXd &unit)
   eigen_.compute(projected_.topLeftCorner(dimension_, dimension_));
 }
 
-// the next vector of g's sequence, M^-1 times the last one, orthogonalized against the basis;
-// false when the space is full or invariant (then its steps are exact)
-bool KrylovTrustRegionModel::grow()
+// v, orthogonalized against the basis, joins it as the newest vector of the sequence; false where
+// it keeps (almost) nothing of its length
+bool KrylovTrustRegionModel::extend_with(Eigen::VectorXd v)
 {
-  if (exhausted_ || dimension_ == 0 || dimension_ == KRYLOV_MAX) return false;
-  Eigen::VectorXd v = factor_.solve(newest_);
   const double before = v.norm();
   orthogonalize(v);
   const double after = v.norm();
-  if (!(after > INVARIANT_RATIO * before)) {
-    exhausted_ = true;
-    return false;
-  }
+  if (!(after > INVARIANT_RATIO * before)) return false;
   newest_ = v / after;
   add_direction(newest_);
   pole_vectors_++;
   return true;
+}
+
+// the next vector of g's sequence, M^-1 times the last one; false when the space is full or
+// invariant (then its steps are exact)
+bool KrylovTrustRegionModel::grow()
+{
+  if (exhausted_ || dimension_ == 0 || dimension_ == KRYLOV_MAX) return false;
+  if (extend_with(factor_.solve(newest_))) return true;
+  exhausted_ = true;
+  return false;
 }
 
 // the pole moves to the shift mu of an unresolved step (where H + mu I is not positive definite,
@@ -412,14 +417,7 @@ bool KrylovTrustRegionModel::move_pole(double mu, const Eigen::VectorXd &residua
   pole_ = sigma;
   poles_++;
   pole_vectors_ = 0;
-  Eigen::VectorXd v = factor_.solve(residual);
-  const double before = v.norm();
-  orthogonalize(v);
-  const double after = v.norm();
-  if (!(after > INVARIANT_RATIO * before)) return false;
-  newest_ = v / after;
-  add_direction(newest_);
-  pole_vectors_ = 1;
+  if (!extend_with(factor_.solve(residual))) return false;
   exhausted_ = false;
   return true;
 }

@@ -156,6 +156,7 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
 
   void orthogonalize(Eigen::VectorXd &v) const;
   void add_direction(const Eigen::VectorXd &unit);
+  bool extend_with(Eigen::VectorXd v);
   bool grow();
   bool move_pole(double mu, const Eigen::VectorXd &residual);
   Eigen::VectorXd subspace_step(double radius, double &mu, bool &boundary) const;
