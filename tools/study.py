@@ -50,7 +50,8 @@ def start(shape, n, target, k, library="platonic.poly", settings=None, engine=No
 # accuracy against time (issue 13, item 5): one parameter at a time off the paper's setting, 11
 # tetrahedron starts each, without the G probes (they add time and can change the branch)
 VARIANTS = [{}, {"etol": 1e-10}, {"etol": 1e-14}, {"strain": -0.072}, {"strain": -0.018}, {"gamma": 0.6},
-            {"gamma": 0.15}, {"target": 1e-4}, {"target": 1e-6}, {"skin": 0.1}, {"skin": 1.0}]
+            {"gamma": 0.15}, {"target": 1e-4}, {"target": 1e-6}, {"skin": 0.1}, {"skin": 1.0},
+            {"trust": "sphere"}, {"trust": "diagonal"}]    # the trust region's shapes, both with today's build
 
 
 def accuracy_start(variant, k):
@@ -73,7 +74,7 @@ GROUPS = {
     # five more cube starts: their nematic order spread too widely over three to say more (doc/study)
     + [start("cube", 400, 3.2e-5, k, engine={"subproblem": "krylov", "modulus": "no"}) for k in range(4, 9)],
     "beyond": [start(s, 25, 3.2e-5, k, "beyond.poly") for s in BEYOND for k in range(1, 12)],
-    "accuracy": [accuracy_start(v, k) for v in VARIANTS for k in range(1, 12)],
+    "accuracy": [accuracy_start(v, k) for k in range(1, 12) for v in VARIANTS],    # each start k side by side
 }
 MODES = {"quick": ["quick"], "paper": ["ensemble25", "target", "size100", "beyond", "accuracy"],
          "full": ["ensemble25", "target", "size100", "beyond", "accuracy", "size400"]}

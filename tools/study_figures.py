@@ -229,7 +229,7 @@ def draw_accuracy(accuracy, out):
             ax.errorbar([r["wall_s_mean"] for r in mine], [r[q + "_change"] for r in mine],
                         [r[q + "_change_ci95"] for r in mine], marker="o", capsize=3, color=f"C{k}", label=parameter)
             for r in mine:
-                ax.annotate(f"{r['value']:g}", (r["wall_s_mean"], r[q + "_change"]), fontsize=6,
+                ax.annotate(sr.setting(r["value"]), (r["wall_s_mean"], r[q + "_change"]), fontsize=6,
                             xytext=(3, 3), textcoords="offset points")
         ax.axhline(0.0, color="grey", lw=0.8)
         ax.set(xlabel="wall time per start (s, one rank)", ylabel=f"{q} change from the tightest value")

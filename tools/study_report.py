@@ -259,9 +259,10 @@ def report(out, library):
           f"{len(figures)} figures")
 
 
-# the setting of each parameter taken as the most accurate (skin changes cost only)
-TIGHTEST = {"etol": 1e-14, "strain": -0.018, "gamma": 0.15, "E_t": 1e-6, "skin": 0.3}
-PAPER_SETTING = {"etol": 1e-12, "strain": -0.036, "gamma": 0.3, "E_t": 3.2e-5, "skin": 0.3}
+# the setting of each parameter taken as the most accurate (skin changes cost only; the trust
+# region's shape changes the path, not the criterion, so its reference is the setting of the rest)
+TIGHTEST = {"etol": 1e-14, "strain": -0.018, "gamma": 0.15, "E_t": 1e-6, "skin": 0.3, "trust": "sphere"}
+PAPER_SETTING = {"etol": 1e-12, "strain": -0.036, "gamma": 0.3, "E_t": 3.2e-5, "skin": 0.3, "trust": "sphere"}
 
 
 def variant_of(record):
@@ -286,7 +287,9 @@ def accuracy_rows(variants):
             entry[q], entry[q + "_ci95"] = mean_interval([m["jam"][q]["value"] for m in members
                                                           if m["jam"][q]["value"] is not None])
         if parameter == "paper":
-            rows += [dict(entry, parameter=p, value=PAPER_SETTING[p]) for p in TIGHTEST]
+            # a parameter whose paper value was also run as a variant of its own has that row instead
+            rows += [dict(entry, parameter=p, value=PAPER_SETTING[p]) for p in TIGHTEST
+                     if (p, PAPER_SETTING[p]) not in groups]
         else:
             rows.append(dict(entry, parameter=parameter, value=value))
     for r in rows:
@@ -364,6 +367,10 @@ def beta_phi_j_table(records):
                    "phi_J shift for it", "range", "paper phi_J"], lines)]
 
 
+def setting(value):
+    return value if isinstance(value, str) else f"{value:g}"
+
+
 def accuracy_table(accuracy):
     if not accuracy:
         return []
@@ -371,7 +378,7 @@ def accuracy_table(accuracy):
             "from the paper's setting (no G probes); change from that parameter's tightest value (marked *), "
             "intervals of the two means combined\n",
             table(["parameter", "value", "starts", "wall s / start", "phi_J", "change", "beta", "change", "Z_J", "change"],
-                  [[r["parameter"], f"{r['value']:g}" + (" *" if r["value"] == TIGHTEST[r["parameter"]] else ""),
+                  [[r["parameter"], setting(r["value"]) + (" *" if r["value"] == TIGHTEST[r["parameter"]] else ""),
                     r["starts"], fmt(r["wall_s_mean"], 1), pm(r["phi_J"], r["phi_J_ci95"], 4),
                     pm(r["phi_J_change"], r["phi_J_change_ci95"], 4), pm(r["beta"], r["beta_ci95"], 2),
                     pm(r["beta_change"], r["beta_change_ci95"], 2), pm(r["Z_J"], r["Z_J_ci95"], 2),
