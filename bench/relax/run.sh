@@ -4,7 +4,8 @@
 # usage: bench/relax/run.sh OUT_DIR [shape:N ...]   (default: the five solids at N = 25, tetrahedron:100)
 #        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; newton is
 #        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
-#        trust sphere; diagonal is krylov with min_modify trust diagonal 0.01)
+#        trust sphere (in.relax's default; the package's is diagonal 0.01); diagonal is krylov
+#        with min_modify trust diagonal 0.01)
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion

@@ -49,6 +49,9 @@ static constexpr double ENERGY_RESOLUTION = 1.0e-11;
 // lower the energy by STALL_DROP of itself
 static constexpr int STALL_STEPS = 200;
 static constexpr double STALL_DROP = 1.0e-3;
+// the default trust region is the ellipsoid of min_modify trust diagonal with this floor
+// (bench/README.md, "Which trust region")
+static constexpr double TRUST_FLOOR = 0.01;
 // relative to the mean diagonal of H: below it (H + mu I) counts as singular (exact zero modes, a
 // rigid translation of the packing)
 static constexpr double ZERO_MODE_SHIFT = 1.0e-10;
@@ -59,7 +62,7 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(0.0)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR)
 {
 }
 

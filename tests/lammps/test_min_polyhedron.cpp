@@ -19,9 +19,9 @@ using ::testing::HasSubstr;
 namespace {
 
 // polyhedron/newton with the words after it as settings: "exact", min_modify subproblem exact (the
-// default is krylov); "diagonal", min_modify trust diagonal 0.01 (the default is sphere)
-const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton diagonal",
-                        "polyhedron/newton exact diagonal", "polyhedron/fire"};
+// default is krylov); "sphere", min_modify trust sphere (the default is diagonal 0.01)
+const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton sphere",
+                        "polyhedron/newton exact sphere", "polyhedron/fire"};
 
 }    // namespace
 
@@ -34,7 +34,7 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
     const std::string style = GetParam();
     command("min_style " + (newton() ? std::string("polyhedron/newton") : style));
     if (style.find(" exact") != std::string::npos) command("min_modify subproblem exact");
-    if (style.find(" diagonal") != std::string::npos) command("min_modify trust diagonal 0.01");
+    if (style.find(" sphere") != std::string::npos) command("min_modify trust sphere");
   }
 
   void cubes_in_box(double side)
