@@ -5,7 +5,8 @@
 #        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; newton is
 #        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
 #        trust sphere (in.relax's default; the package's is diagonal 0.01); diagonal is krylov
-#        with min_modify trust diagonal 0.01)
+#        with min_modify trust diagonal 0.01, all with min_modify factor first; needed is diagonal with
+#        min_modify factor needed, the package's default since 2026-12-22)
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
@@ -49,17 +50,18 @@ PY
     for name in ${STYLES:-cg fire newton}; do
       tag=$shape-$n-$step-$name
       [ -f "$out/trace/$tag.log" ] && grep -q "^RELAXED" "$out/trace/$tag.log" && continue
-      subproblem=exact trust=sphere
+      subproblem=exact trust=sphere factor=first
       case $name in
         cg) style=cg etol=1e-12 ftol=0 every=10 ;;
         fire) style=polyhedron/fire etol=0 ftol=1e-10 every=100 ;;
         newton) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 ;;
         krylov) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov ;;
         diagonal) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal ;;
+        needed) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal factor=needed ;;
       esac
       "$lmp" -in "$here/in.relax" -var snapshot "$snapshot" -var scale "$scale" -var style "$style" -var dt 0.1 \
         -var etol $etol -var ftol $ftol -var maxeval "$(cap_for "$n")" -var every $every \
-        -var subproblem $subproblem -var trust $trust -log "$out/trace/$tag.log" -screen none
+        -var subproblem $subproblem -var trust $trust -var factor $factor -log "$out/trace/$tag.log" -screen none
     done
   done <<< "$steps"
 done

@@ -62,13 +62,13 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false)
 {
 }
 
 /* ----------------------------------------------------------------------
    min_modify subproblem exact|krylov, min_modify stall steps drop,
-   min_modify trust sphere|diagonal floor
+   min_modify trust sphere|diagonal floor, min_modify factor needed|first
 ------------------------------------------------------------------------- */
 
 int MinPolyhedronNewton::modify_param(int narg, char **arg)
@@ -93,6 +93,16 @@ int MinPolyhedronNewton::modify_param(int narg, char **arg)
     stall_steps = steps;
     stall_drop = drop;
     return 3;
+  }
+  if (strcmp(arg[0], "factor") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify factor", error);
+    if (strcmp(arg[1], "needed") == 0)
+      factor_first = false;
+    else if (strcmp(arg[1], "first") == 0)
+      factor_first = true;
+    else
+      error->all(FLERR, "min_modify factor {}: unknown choice, expected needed or first", arg[1]);
+    return 2;
   }
   if (strcmp(arg[0], "trust") == 0) {
     if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify trust", error);
@@ -126,6 +136,7 @@ void MinPolyhedronNewton::init()
   extensions = 0;
   saddles_left = 0;
   saddle_shift = 0.0;
+  saddle_found = false;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -145,9 +156,9 @@ void MinPolyhedronNewton::setup_style()
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
   if (comm->me == 0)
-    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {}\n",
+    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {} factor {}\n",
                    dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop,
-                   trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere");
+                   trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere", factor_first ? "first" : "needed");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -231,6 +242,8 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
     if (!model) build_model();
     if (model->solvable()) {
       PolyGeom::TrustRegionStep trust = model->step(radius);
+      // a Krylov model factors its Hessian only when a step needs it
+      if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
       Eigen::VectorXd &p = trust.p;
       if (trust_floor > 0.0) p = p.cwiseQuotient(weight);
       const double largest = p.cwiseAbs().maxCoeff();
@@ -266,7 +279,7 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
 
 void MinPolyhedronNewton::build_model()
 {
-  const double mean = mean_diagonal();
+  const double mean = PolyGeom::mean_positive_diagonal(hessian);
   const double zero_mode_shift = ZERO_MODE_SHIFT * mean;
   const Eigen::SparseMatrix<double> *h = &hessian;
   const Eigen::VectorXd *g = &gradient;
@@ -278,28 +291,15 @@ void MinPolyhedronNewton::build_model()
     h = &weighted_hessian;
     g = &weighted_gradient;
   }
+  // a Krylov model factors its Hessian only when a step needs it, except at a saddle, whose way
+  // out, the lowest mode, comes from the first factorization
   if (krylov)
-    model = std::make_unique<PolyGeom::KrylovTrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift);
+    model = std::make_unique<PolyGeom::KrylovTrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift,
+                                                               factor_first || saddle_found);
   else
     model = std::make_unique<PolyGeom::TrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift);
   if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
-}
-
-/* ----------------------------------------------------------------------
-   mean positive diagonal entry of the Hessian on rank 0: its scale
-------------------------------------------------------------------------- */
-
-double MinPolyhedronNewton::mean_diagonal() const
-{
-  const Eigen::VectorXd diagonal = hessian.diagonal();
-  double sum = 0.0;
-  int positive = 0;
-  for (int k = 0; k < ndof; k++)
-    if (diagonal[k] > 0.0) {
-      sum += diagonal[k];
-      positive++;
-    }
-  return positive ? sum / positive : 1.0;
+  saddle_found = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -418,9 +418,11 @@ bool MinPolyhedronNewton::at_saddle()
   gather_hessian();
   hessian_current = true;
   int saddle = 0;
-  if (comm->me == 0) saddle = PolyGeom::has_negative_curvature(hessian, CURVATURE_RESOLUTION * mean_diagonal());
+  if (comm->me == 0)
+    saddle = PolyGeom::has_negative_curvature(hessian, CURVATURE_RESOLUTION * PolyGeom::mean_positive_diagonal(hessian));
   factorizations++;
   broadcast_asleep(&saddle, 1, MPI_INT, world);
+  saddle_found = saddle != 0;
   if (saddle) saddles_left++;
   return saddle != 0;
 }

@@ -49,6 +49,8 @@ class MinPolyhedronNewton : public MinPolyhedron {
   bigint saddles_left;         // states that met the criteria but were saddles
   bool indefinite;             // the last step's Hessian was
   bool hessian_current;        // gradient and Hessian are those of the current state
+  bool saddle_found;           // at_saddle found the current state's Hessian indefinite
+  bool factor_first;           // min_modify factor first: a Krylov model factors its Hessian at once
   double saddle_shift;         // rank 0: the shift of the last indefinite step, where the next search starts
   double stiffest;             // largest diagonal entry of the last Hessian
   std::vector<double> step, triplets;                // step: all dofs, everywhere
@@ -68,7 +70,6 @@ class MinPolyhedronNewton : public MinPolyhedron {
   void gather_hessian();
   bool solve_step(double &predicted, double &length);
   void build_model();
-  double mean_diagonal() const;
   void update_radius(double rho, double length);
   void drop_model();
   void extend_step(double reach, double &residual);

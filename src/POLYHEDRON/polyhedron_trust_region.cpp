@@ -151,6 +151,13 @@ Eigen::VectorXd ShiftedFactor::solve(const Eigen::VectorXd &b) const
   return ldlt_.solve(b);
 }
 
+double mean_positive_diagonal(const Sparse &hessian)
+{
+  const Eigen::VectorXd diagonal = hessian.diagonal();
+  const Eigen::Index positive = (diagonal.array() > 0.0).count();
+  return positive ? diagonal.cwiseMax(0.0).sum() / (double) positive : 1.0;
+}
+
 double model_drop(const Sparse &hessian, const Eigen::VectorXd &gradient, const Eigen::VectorXd &p)
 {
   return -(gradient.dot(p) + 0.5 * p.dot(hessian * p));
@@ -316,20 +323,12 @@ void TrustRegionModel::remember_boundary(double radius, TrustRegionStep &step)
 /* ---------------------------------------------------------------------- */
 
 KrylovTrustRegionModel::KrylovTrustRegionModel(const Sparse &hessian, const Eigen::VectorXd &gradient,
-                                               double zero_mode_shift, double shift_hint) :
-    h_(hessian), g_(gradient), factor_(hessian), zero_mode_shift_(zero_mode_shift)
+                                               double zero_mode_shift, double shift_hint, bool factor_first) :
+    h_(hessian), g_(gradient), zero_mode_shift_(zero_mode_shift), shift_hint_(shift_hint)
 {
-  if (!factor_.finite()) return;
-  shift_ = zero_mode_shift;
-  if (!factor_.factor(shift_)) {
-    // any positive-definite shift will do: up in decades from the last Hessian's
-    indefinite_ = true;
-    const double largest = zero_mode_shift * std::pow(10.0, SHIFT_DECADES);
-    for (shift_ = std::max(shift_hint, 10.0 * zero_mode_shift); !factor_.factor(shift_); shift_ *= 10.0)
-      if (shift_ > largest) return;
-  }
+  if (!hessian.coeffs().allFinite()) return;
   solvable_ = true;
-  pole_ = shift_;
+  scale_ = mean_positive_diagonal(hessian);
   const Eigen::Index n = g_.size();
   basis_.resize(n, KRYLOV_MAX);
   h_basis_.resize(n, KRYLOV_MAX);
@@ -339,16 +338,50 @@ KrylovTrustRegionModel::KrylovTrustRegionModel(const Sparse &hessian, const Eige
   if (!(length > 0.0)) return;
   add_direction(g_ / length);
   newest_ = basis_.col(0);
+  if (factor_first) factor_first_pole();
+}
+
+bool KrylovTrustRegionModel::indefinite() const
+{
+  return factored() ? indefinite_ : space_curved();
+}
+
+// negative curvature in the space, which says that H + mu_0 I is not positive definite (a Ritz
+// value is never below H's lowest eigenvalue)
+bool KrylovTrustRegionModel::space_curved() const
+{
+  return dimension_ > 0 && eigen_.eigenvalues()[0] < -zero_mode_shift_;
+}
+
+// the first pole sigma = mu_0 factored, M^-1 g and (H indefinite) H's lowest mode added; false
+// where no shift up to SHIFT_DECADES decades makes H + mu I positive definite
+bool KrylovTrustRegionModel::factor_first_pole()
+{
+  factor_ = std::make_unique<ShiftedFactor>(h_);
+  shift_ = zero_mode_shift_;
+  if (space_curved() || !factor_->factor(shift_)) {
+    // any positive-definite shift will do: up in decades from the last Hessian's
+    indefinite_ = true;
+    const double largest = zero_mode_shift_ * std::pow(10.0, SHIFT_DECADES);
+    for (shift_ = std::max(shift_hint_, 10.0 * zero_mode_shift_); !factor_->factor(shift_); shift_ *= 10.0)
+      if (shift_ > largest) {
+        unfactorable_ = true;
+        return false;
+      }
+  }
+  pole_ = shift_;
+  pole_vectors_ = 0;
   grow();    // M^-1 g: the Newton step of a positive-definite H
   // a gradient with no component along the negative curvature (a saddle) never brings it into
   // the space: inverse iteration on the factored M supplies it
-  if (indefinite_) {
+  if (indefinite_ && dimension_ < KRYLOV_MAX) {
     double lowest = 0.0;
-    Eigen::VectorXd mode = lowest_mode(h_, factor_, lowest);
+    Eigen::VectorXd mode = lowest_mode(h_, *factor_, lowest);
     orthogonalize(mode);
     const double left = mode.norm();
     if (left > INVARIANT_RATIO) add_direction(mode / left);
   }
+  return true;
 }
 
 // v minus its projection on the basis, twice (classical Gram-Schmidt, reorthogonalized)
@@ -392,9 +425,24 @@ bool KrylovTrustRegionModel::extend_with(Eigen::VectorXd v)
 bool KrylovTrustRegionModel::grow()
 {
   if (exhausted_ || dimension_ == 0 || dimension_ == KRYLOV_MAX) return false;
-  if (extend_with(factor_.solve(newest_))) return true;
+  if (extend_with(factor_->solve(newest_))) return true;
   exhausted_ = true;
   return false;
+}
+
+// H times the space's last vector, orthogonalized, joins it (a polynomial Krylov vector); false
+// when the space is full or invariant
+bool KrylovTrustRegionModel::grow_by_product()
+{
+  if (dimension_ == 0 || dimension_ == KRYLOV_MAX || products_ == PRODUCT_MAX) return false;
+  Eigen::VectorXd v = h_basis_.col(dimension_ - 1);
+  const double before = v.norm();
+  orthogonalize(v);
+  const double after = v.norm();
+  if (!(after > INVARIANT_RATIO * before)) return false;
+  add_direction(v / after);
+  products_++;
+  return true;
 }
 
 // the pole moves to the shift mu of an unresolved step (where H + mu I is not positive definite,
@@ -406,10 +454,10 @@ bool KrylovTrustRegionModel::move_pole(double mu, const Eigen::VectorXd &residua
   if (poles_ == MAX_POLES || dimension_ == KRYLOV_MAX) return false;
   double sigma = std::max(mu, zero_mode_shift_);
   if (std::fabs(sigma - pole_) <= POLE_RESOLUTION * pole_) return false;
-  while (!factor_.factor(sigma)) {
+  while (!factor_->factor(sigma)) {
     sigma *= 2.0;
     if (sigma >= pole_) {
-      factor_.factor(pole_);    // positive definite: the pole it was
+      factor_->factor(pole_);    // positive definite: the pole it was
       poles_ = MAX_POLES;
       return false;
     }
@@ -417,7 +465,7 @@ bool KrylovTrustRegionModel::move_pole(double mu, const Eigen::VectorXd &residua
   pole_ = sigma;
   poles_++;
   pole_vectors_ = 0;
-  if (!extend_with(factor_.solve(residual))) return false;
+  if (!extend_with(factor_->solve(residual))) return false;
   exhausted_ = false;
   return true;
 }
@@ -475,6 +523,7 @@ TrustRegionStep KrylovTrustRegionModel::step(double radius)
   step.p = Eigen::VectorXd::Zero(g_.size());
   if (dimension_ == 0) return step;
   const double tolerance = KRYLOV_TOLERANCE * g_.norm();
+  int products = 0;
   for (;;) {
     const Eigen::VectorXd h = subspace_step(radius, step.shift, step.boundary);
     const auto q = basis_.leftCols(dimension_);
@@ -482,6 +531,24 @@ TrustRegionStep KrylovTrustRegionModel::step(double radius)
     const Eigen::VectorXd residual = h_basis_.leftCols(dimension_) * h + step.shift * step.p + g_;
     step.resolved = residual.norm() <= tolerance;
     if (step.resolved) break;
+    const bool well_conditioned = step.shift >= PRODUCT_SHIFT * scale_;
+    if (!factor_) {
+      // a few products first estimate the step's shift
+      if ((well_conditioned || products_ < PRODUCT_PROBE) && products < PRODUCT_PATIENCE && grow_by_product()) {
+        products++;
+        continue;
+      }
+      products = 0;
+      if (factor_first_pole()) continue;
+    }
+    if (unfactorable_) {
+      if (grow_by_product()) continue;
+      break;
+    }
+    if (well_conditioned && step.shift > pole_ && products < PRODUCT_PATIENCE && grow_by_product()) {
+      products++;
+      continue;
+    }
     const bool patient = pole_vectors_ < POLE_PATIENCE;
     if (patient && grow()) continue;
     if (move_pole(step.shift, residual)) continue;

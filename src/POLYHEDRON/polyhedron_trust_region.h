@@ -32,6 +32,8 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <memory>
+
 namespace PolyGeom {
 
 struct TrustRegionStep {
@@ -71,7 +73,9 @@ class TrustRegionSubproblem {
  public:
   virtual ~TrustRegionSubproblem() = default;
   virtual bool solvable() const = 0;      // false: no positive-definite shift (H not finite)
-  virtual bool indefinite() const = 0;    // H + zero_mode_shift I is not positive definite
+  // H + zero_mode_shift I is not positive definite (an unfactored Krylov model: its space has
+  // negative curvature)
+  virtual bool indefinite() const = 0;
   // a positive-definite shift within 2x of the smallest, where known without more factorizations
   virtual bool smallest_shift_known() const = 0;
   virtual double smallest_shift() = 0;
@@ -103,6 +107,8 @@ class TrustRegionModel : public TrustRegionSubproblem {
   const Eigen::VectorXd &g_;
   ShiftedFactor factor_;
   double zero_mode_shift_, shift_hint_;
+  double scale_ = 1.0;                      // H's mean positive diagonal entry
+  int products_ = 0;                        // vectors of the space from products by H
   bool solvable_ = false, indefinite_ = false, bracketed_ = false;
   double lowest_ = 0.0, smallest_shift_ = 0.0;
   double not_definite_ = 0.0;        // the largest shift known to leave H + mu I indefinite
@@ -121,30 +127,50 @@ class TrustRegionModel : public TrustRegionSubproblem {
 // zero-mode shift, or for an indefinite H the first positive-definite one up in decades from the
 // last Hessian's), with H's lowest mode (inverse iteration) added where H is indefinite; after
 // POLE_PATIENCE vectors of one pole that leave a step unresolved, the step's shift (at most
-// MAX_POLES poles in all).
+// MAX_POLES poles in all). H is factored only when a step needs it: the space starts as the
+// polynomial Krylov space of g (products by H, no factorization), which resolves the short steps
+// of a small radius, whose shift mu makes H + mu I well conditioned (near jamming most steps);
+// a step whose shift is below PRODUCT_SHIFT of H's mean diagonal, or that PRODUCT_PATIENCE
+// products leave unresolved, has the first pole factored. Later, products also grow the space
+// first for a step whose shift is above both that bound and the pole.
 class KrylovTrustRegionModel : public TrustRegionSubproblem {
  public:
   // the step's residual |(H + mu I) p + g| this far below |g| ends the space's growth
   static constexpr double KRYLOV_TOLERANCE = 1.0e-3;
-  static constexpr int KRYLOV_MAX = 60;    // largest space
+  static constexpr int KRYLOV_MAX = 80;    // largest space
   static constexpr int POLE_PATIENCE = 8;
   static constexpr int MAX_POLES = 4;
+  // products by H: at most PRODUCT_PATIENCE per step and PRODUCT_MAX per space, for steps whose
+  // shift is at least PRODUCT_SHIFT of H's mean diagonal (measured at N = 2000 near jamming: from
+  // 0.05 on resolved within 42 products, at 0.026 not within 60) once PRODUCT_PROBE of them have
+  // estimated it
+  static constexpr int PRODUCT_PATIENCE = 24;
+  static constexpr int PRODUCT_MAX = 40;
+  static constexpr int PRODUCT_PROBE = 3;
+  static constexpr double PRODUCT_SHIFT = 0.05;
+  // factor_first: factor H at once, and every step meets the global optimality conditions to
+  // the tolerance; otherwise products first (a step the polynomial space resolves may miss
+  // negative curvature that g has no component along, as at a saddle: there factor first)
   KrylovTrustRegionModel(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,
-                         double zero_mode_shift, double shift_hint = 0.0);
+                         double zero_mode_shift, double shift_hint = 0.0, bool factor_first = true);
   bool solvable() const override { return solvable_; }
-  bool indefinite() const override { return indefinite_; }
-  bool smallest_shift_known() const override { return solvable_; }
+  // where H was not factored: the space's own negative curvature
+  bool indefinite() const override;
+  bool smallest_shift_known() const override { return factored(); }
   double smallest_shift() override { return shift_; }
-  long factorizations() const override { return factor_.factorizations(); }
+  long factorizations() const override { return factor_ ? factor_->factorizations() : 0; }
   TrustRegionStep step(double radius) override;
   int dimension() const { return dimension_; }
 
  private:
   const Eigen::SparseMatrix<double> &h_;
   const Eigen::VectorXd &g_;
-  ShiftedFactor factor_;
-  double zero_mode_shift_;
+  std::unique_ptr<ShiftedFactor> factor_;    // made at the first pole
+  double zero_mode_shift_, shift_hint_;
+  double scale_ = 0.0;                      // H's mean positive diagonal entry
+  int products_ = 0;                        // vectors of the space from products by H
   bool solvable_ = false, indefinite_ = false, exhausted_ = false;
+  bool unfactorable_ = false;               // no shift made H + mu I positive definite
   double shift_ = 0.0;                      // mu_0
   double pole_ = 0.0;                       // sigma, the shift of factor_ now
   int dimension_ = 0, poles_ = 1, pole_vectors_ = 0;    // vectors from the present pole
@@ -157,10 +183,17 @@ class KrylovTrustRegionModel : public TrustRegionSubproblem {
   void orthogonalize(Eigen::VectorXd &v) const;
   void add_direction(const Eigen::VectorXd &unit);
   bool extend_with(Eigen::VectorXd v);
+  bool factored() const { return factor_ && !unfactorable_; }
+  bool space_curved() const;
+  bool factor_first_pole();
   bool grow();
+  bool grow_by_product();
   bool move_pole(double mu, const Eigen::VectorXd &residual);
   Eigen::VectorXd subspace_step(double radius, double &mu, bool &boundary) const;
 };
+
+// the mean of H's positive diagonal entries (1 where there are none): its scale
+double mean_positive_diagonal(const Eigen::SparseMatrix<double> &hessian);
 
 // -m(p) = -(g.p + p.H.p / 2): the energy drop the quadratic model predicts for step p
 double model_drop(const Eigen::SparseMatrix<double> &hessian, const Eigen::VectorXd &gradient,

@@ -364,9 +364,11 @@ TEST(KrylovTrustRegionStep, LargeHessiansTakeTheSupernodalPathToTheSameStep)
   // the shift's search in decades (from no hint), then no factorization for any radius
   EXPECT_LE(factored, 14);
   EXPECT_EQ(model.factorizations(), factored);
-  // with the last Hessian's shift as the hint: two (the zero-mode shift is tried first)
+  // with the last Hessian's shift as the hint: one, since g's own negative curvature already
+  // rules out the zero-mode shift
+  ASSERT_LT(g.dot(h * g), 0.0);
   PolyGeom::KrylovTrustRegionModel hinted(hs, g, ZERO_MODE_SHIFT, model.smallest_shift());
-  EXPECT_EQ(hinted.factorizations(), 2);
+  EXPECT_EQ(hinted.factorizations(), 1);
 }
 
 TEST(KrylovTrustRegionStep, NonFiniteHessiansAreNotSolved)
@@ -407,4 +409,56 @@ TEST(KrylovTrustRegionStep, AStepFarFromThePoleMovesThePoleUntilItIsResolved)
   // underestimated), within the bound on poles
   EXPECT_GT(model.factorizations(), first);
   EXPECT_LE(model.dimension(), PolyGeom::KrylovTrustRegionModel::KRYLOV_MAX);
+}
+
+TEST(KrylovTrustRegionStep, AShortStepIsResolvedByProductsWithoutAFactorization)
+{
+  // 200 eigenvalues over six decades (the mean, the scale of H + mu I, about 1.3); a radius a
+  // thousandth of |g| / mean needs a shift far above the mean, where g's polynomial space resolves
+  // the step; the Newton step of a far radius needs the factorization
+  const int n = 200;
+  Eigen::VectorXd spectrum(n);
+  for (int i = 0; i < n; i++) spectrum[i] = std::pow(10.0, -4.0 + 5.0 * i / (n - 1));
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 51);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT, 0.0, false);
+  TrustRegionModel exact(hs, g, ZERO_MODE_SHIFT);
+  const double mean = h.diagonal().mean();
+  for (double radius : {1.0e-3 * g.norm() / mean, 1.0e-2 * g.norm() / mean}) {
+    const TrustRegionStep step = model.step(radius), reference = exact.step(radius);
+    EXPECT_TRUE(step.resolved) << radius;
+    expect_global_solution(h, g, spectrum.minCoeff(), step, radius, ZERO_MODE_SHIFT);
+    EXPECT_GE(step.predicted, 0.999 * model_drop(h, g, reference.p * std::min(1.0, radius / reference.p.norm())));
+  }
+  EXPECT_EQ(model.factorizations(), 0);
+  EXPECT_FALSE(model.indefinite());
+  const Eigen::VectorXd newton = -h.ldlt().solve(g);
+  const TrustRegionStep far = model.step(1.0e3 * newton.norm());
+  EXPECT_GE(model.factorizations(), 1);
+  EXPECT_LT((far.p - newton).norm(), 1e-7 * newton.norm());
+}
+
+TEST(KrylovTrustRegionStep, UnfactoredStepsDescendAtLeastToTheCauchyPoint)
+{
+  // where the space starts from products, every step still drops the model at least as far as
+  // the best point along -g within the radius (what the trust region's convergence rests on), and
+  // the space's negative curvature says the model is indefinite
+  Eigen::VectorXd spectrum(40);
+  for (int i = 0; i < 40; i++) spectrum[i] = std::pow(10.0, -3.0 + 4.0 * i / 39.0);
+  spectrum[0] = -0.2;
+  const Eigen::MatrixXd h = with_spectrum(spectrum, 52);
+  const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(40, -0.4, 0.5);
+  const Eigen::SparseMatrix<double> hs = sparse(h);
+  PolyGeom::KrylovTrustRegionModel model(hs, g, ZERO_MODE_SHIFT, 0.0, false);
+  for (double radius : {1.0e-4, 1.0e-2, 0.3, 3.0, 1.0e-3}) {
+    const TrustRegionStep step = model.step(radius);
+    EXPECT_LE(step.p.norm(), radius * (1.0 + 1e-9)) << radius;
+    const Eigen::VectorXd down = -g.normalized();
+    const double curvature = down.dot(h * down);
+    const double along = curvature > 0.0 ? std::min(radius, g.norm() / curvature) : radius;
+    EXPECT_GE(step.predicted, (1.0 - 1e-12) * model_drop(h, g, along * down)) << radius;
+    EXPECT_NEAR(step.predicted, model_drop(h, g, step.p), 1e-12 * std::fabs(step.predicted)) << radius;
+  }
+  EXPECT_TRUE(model.indefinite());
 }
