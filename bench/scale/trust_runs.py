@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Whole jam runs side by side: how far each expansion got in equilibrium and what it fitted.
 Each argument is LABEL=DIR, DIR holding one run's jam_*.csv, its jam_*.json when the run has
-ended, and the LAMMPS logs of its parts (log*: their "Total wall time" lines are summed).
+ended, and the LAMMPS logs of its parts (log*: their "Total wall time" lines are summed, and
+polyhedron/newton's Hessians and factorizations over all its relaxations).
 Prints a markdown table.
   bench/scale/trust_runs.py "seed 1, sphere=tetra_400_poles" "seed 1, diagonal=tetra_400_poles/diagonal_seed1"
 """
@@ -25,6 +26,17 @@ def wall_seconds(folder):
                 total += 3600 * h + 60 * mnt + s
                 found = True
     return total if found else None
+
+
+def newton_counts(folder):
+    hessians = factorizations = 0
+    for log in glob.glob(os.path.join(folder, "log*")):
+        for line in open(log, errors="replace"):
+            m = re.search(r"polyhedron/newton: (\d+) Hessians .*?, (\d+) factorizations", line)
+            if m:
+                hessians += int(m.group(1))
+                factorizations += int(m.group(2))
+    return hessians, factorizations
 
 
 def expansion(folder):
@@ -55,13 +67,14 @@ def row_for(label, folder):
         cells += ["(running)" if result is None else "-", "", ""]
     wall = wall_seconds(folder)
     cells.append(f"{wall / 60:.1f} min" if wall is not None else "-")
+    cells += [str(n) for n in newton_counts(folder)]
     return "| " + " | ".join(cells) + " |"
 
 
 def main(arguments):
     print("| run | expansion states above E/N 1e-11 in equilibrium | deepest in equilibrium | "
-          "first out of equilibrium (stop) | phi_J | beta | Z_J | wall time (logs) |")
-    print("|---|---:|---:|---|---|---:|---:|---:|")
+          "first out of equilibrium (stop) | phi_J | beta | Z_J | wall time (logs) | Hessians | factorizations |")
+    print("|---|---:|---:|---|---|---:|---:|---:|---:|---:|")
     for argument in arguments:
         label, folder = argument.split("=", 1)
         print(row_for(label, folder))
