@@ -8,6 +8,8 @@
 #        with min_modify trust diagonal 0.01, all with min_modify factor first; needed is diagonal with
 #        min_modify factor needed, the package's default since 2026-12-22)
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
+#        SNAPSHOT_TRUST=diagonal SNAPSHOT_FACTOR=needed bench/relax/run.sh ...   (snapshots made by today's
+#        engine, faster at N = 400; the N = 25 and 100 tables' snapshots: sphere, first)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
@@ -31,7 +33,8 @@ for system in "${systems[@]}"; do
   dir=$out/$shape-$n
   mkdir -p "$dir"
   [ -f "$dir/jam.json" ] || "$lmp" -in "$here/in.snapshots" -var shape "$shape" -var N "$n" -var dir "$dir" \
-    -var potentials "$repo/potentials" -log "$dir/log.snapshots" -screen none
+    -var potentials "$repo/potentials" -var trust "${SNAPSHOT_TRUST:-sphere}" -var factor "${SNAPSHOT_FACTOR:-first}" \
+    -log "$dir/log.snapshots" -screen none
   # steps to benchmark: the consolidated state's relaxation and the last two equilibrium expansion states
   steps=$(/usr/bin/python3 - "$dir/jam.csv" <<'PY'
 import csv, sys
