@@ -242,7 +242,7 @@ bool MinPolyhedronNewton::solve_step(double &predicted, double &length)
     if (!model) build_model();
     if (model->solvable()) {
       PolyGeom::TrustRegionStep trust = model->step(radius);
-      // a Krylov model factors its Hessian only when a step needs it
+      // the next model's search starts here (a Krylov model factors its Hessian only when a step needs it)
       if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
       Eigen::VectorXd &p = trust.p;
       if (trust_floor > 0.0) p = p.cwiseQuotient(weight);
@@ -298,7 +298,6 @@ void MinPolyhedronNewton::build_model()
                                                                factor_first || saddle_found);
   else
     model = std::make_unique<PolyGeom::TrustRegionModel>(*h, *g, zero_mode_shift, saddle_shift);
-  if (model->smallest_shift_known()) saddle_shift = model->smallest_shift();
   saddle_found = false;
 }
 
