@@ -7,7 +7,7 @@ add_executable(test_polyhedron_kernel
   kernel/shape_corpus.cpp kernel/test_polyhedron_shape.cpp kernel/test_polyhedron_overlap.cpp
   kernel/test_polyhedron_fit.cpp kernel/test_polyhedron_rotation.cpp kernel/test_polyhedron_protocol.cpp
   kernel/test_polyhedron_hessian.cpp kernel/test_polyhedron_trust_region.cpp kernel/test_polyhedron_modes.cpp
-  kernel/test_polyhedron_block_cache.cpp)
+  kernel/test_polyhedron_block_cache.cpp kernel/test_exact_sum.cpp)
 target_link_libraries(test_polyhedron_kernel PRIVATE polyhedron_kernel GTest::gtest_main GTest::gmock ${QHULL_R_LIBRARY})
 target_compile_definitions(test_polyhedron_kernel PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
 gtest_discover_tests(test_polyhedron_kernel DISCOVERY_TIMEOUT 60)
@@ -47,6 +47,12 @@ add_test(NAME PairPolyhedronOverlap.RankInvariance
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/pair_ranks.sh $<TARGET_FILE:lmp>
           ${CMAKE_CURRENT_SOURCE_DIR}/lammps ${CMAKE_SOURCE_DIR}/potentials
           ${CMAKE_CURRENT_BINARY_DIR}/pair_ranks 1 2 3 4)
+
+# pair_style polyhedron/overlap ... reproducible yes: fix jam and a relaxation, the same bits on 1-4 ranks.
+add_test(NAME ReproducibleSums.BitwiseOnAnyRankCount
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/reproducible_ranks.sh $<TARGET_FILE:lmp>
+          ${CMAKE_CURRENT_SOURCE_DIR}/lammps ${CMAKE_SOURCE_DIR}/potentials
+          ${CMAKE_CURRENT_BINARY_DIR}/reproducible_ranks)
 
 # Structure analysis tool (g(r), F(r), nematic S) on packings with known answers.
 add_test(NAME StructureTool.KnownPackings

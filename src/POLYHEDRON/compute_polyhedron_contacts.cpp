@@ -66,16 +66,16 @@ void ComputePolyhedronContacts::compute_vector()
 
   // summed over ranks: contact count, counts per topology (indices 1-5 = Topology), sum of depths
   constexpr int NSUMS = 7;
-  double local[NSUMS] = {0.0};
+  RankSums local(NSUMS, pair->reproducible());
   double vmax = 0.0;
   for (const auto &c : contacts) {
-    local[0] += 1.0;
-    local[c.topology] += 1.0;    // Topology::NONE is 0 and never listed
-    local[6] += c.depth;
+    local.add(0, 1.0);
+    local.add(c.topology, 1.0);    // Topology::NONE is 0 and never listed
+    local.add(6, c.depth);
     vmax = std::max(vmax, c.volume_fraction);
   }
   double total[NSUMS], vmax_all;
-  MPI_Allreduce(local, total, NSUMS, MPI_DOUBLE, MPI_SUM, world);
+  local.reduce(world, total);
   MPI_Allreduce(&vmax, &vmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
 
   const double per_particle = atom->natoms > 0 ? 2.0 / atom->natoms : 0.0;

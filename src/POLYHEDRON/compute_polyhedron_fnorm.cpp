@@ -52,14 +52,15 @@ void ComputePolyhedronFnorm::init()
 double ComputePolyhedronFnorm::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  double local[4] = {0.0, 0.0, pair->contact_force_sum(), pair->contact_count()};
+  RankSums local(4, pair->reproducible());
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    local[0] += pair->gradient_sqr(i);
-    local[1] += 1.0;
+    local.add(0, pair->gradient_sqr(i));
+    local.add(1, 1.0);
   }
+  pair->add_contact_sums(local, 2);
   double total[4];
-  MPI_Allreduce(local, total, 4, MPI_DOUBLE, MPI_SUM, world);
+  local.reduce(world, total);
   scalar = relative ? PairPolyhedronOverlap::relative_residual(total[0], total[1], total[2], total[3])
                     : std::sqrt(total[0]);
   return scalar;

@@ -13,6 +13,9 @@
 #include "atom_vec_polyhedron.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
+#include "pair_polyhedron_overlap.h"
+#include "rank_sums.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -41,11 +44,12 @@ void ComputePolyhedronPhi::init()
 double ComputePolyhedronPhi::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  double local = 0.0;
+  const auto *pair = dynamic_cast<PairPolyhedronOverlap *>(force->pair);
+  RankSums volumes(1, pair && pair->reproducible());
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) local += avec->shape(atom->type[i]).volume;
+    if (atom->mask[i] & groupbit) volumes.add(0, avec->shape(atom->type[i]).volume);
   double total = 0.0;
-  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  volumes.reduce(world, &total);
   const double box = domain->dimension == 3 ? domain->xprd * domain->yprd * domain->zprd : 0.0;
   if (box <= 0.0) error->all(FLERR, "Compute polyhedron/phi needs a 3d simulation box");
   scalar = total / box;

@@ -62,9 +62,11 @@ void MinPolyhedron::rotate_by(int i, const double *rate, double step)
 
 double MinPolyhedron::relative_residual()
 {
-  double local[3] = {0.0, pair->contact_force_sum(), pair->contact_count()}, global[3];
-  for (int i = 0; i < atom->nlocal; i++) local[0] += pair->gradient_sqr(i);
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  RankSums sums(3, pair->reproducible());
+  for (int i = 0; i < atom->nlocal; i++) sums.add(0, pair->gradient_sqr(i));
+  pair->add_contact_sums(sums, 1);
+  double global[3];
+  sums.reduce(world, global);
   return PairPolyhedronOverlap::relative_residual(global[0], (double) atom->natoms, global[1], global[2]);
 }
 
@@ -120,9 +122,10 @@ int MinPolyhedron::converged_code() const
 
 double MinPolyhedron::fnorm_sqr()
 {
-  double local = 0.0, global = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) local += pair->gradient_sqr(i);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
+  RankSums sums(1, pair->reproducible());
+  for (int i = 0; i < atom->nlocal; i++) sums.add(0, pair->gradient_sqr(i));
+  double global;
+  sums.reduce(world, &global);
   return global;
 }
 

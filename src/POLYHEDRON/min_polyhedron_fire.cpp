@@ -90,18 +90,19 @@ void MinPolyhedronFire::reset_vectors()
 
 void MinPolyhedronFire::reduce_state()
 {
-  double local[5] = {0.0, 0.0, 0.0, pair->contact_force_sum(), pair->contact_count()};
+  RankSums local(5, pair->reproducible());
   double **f = atom->f, **torque = atom->torque;
   for (int i = 0; i < atom->nlocal; i++) {
     const double d = pair->diameter(i);
     for (int k = 0; k < 3; k++) {
       const double vk = v[3 * i + k], wk = w[3 * i + k], g = torque[i][k] / d;
-      local[0] += f[i][k] * vk + g * wk;
-      local[1] += vk * vk + wk * wk;
+      local.add(0, f[i][k] * vk + g * wk);
+      local.add(1, vk * vk + wk * wk);
     }
-    local[2] += pair->gradient_sqr(i);
+    local.add(2, pair->gradient_sqr(i));
   }
-  MPI_Allreduce(local, sums, 5, MPI_DOUBLE, MPI_SUM, world);
+  pair->add_contact_sums(local, 3);
+  local.reduce(world, sums);
 }
 
 /* ---------------------------------------------------------------------- */

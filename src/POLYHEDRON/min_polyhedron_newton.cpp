@@ -35,10 +35,12 @@
 #include "timer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 using namespace LAMMPS_NS;
 
@@ -204,6 +206,11 @@ void MinPolyhedronNewton::gather_hessian()
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(all.size() / 3);
     for (size_t n = 0; n + 2 < all.size(); n += 3) entries.emplace_back((int) all[n], (int) all[n + 1], all[n + 2]);
+    // reproducible: the entries of one place summed in an order that the ranks' order cannot change
+    if (pair->reproducible())
+      std::sort(entries.begin(), entries.end(), [](const auto &a, const auto &b) {
+        return std::make_tuple(a.row(), a.col(), a.value()) < std::make_tuple(b.row(), b.col(), b.value());
+      });
     hessian.resize(ndof, ndof);
     hessian.setFromTriplets(entries.begin(), entries.end());
     stiffest = ndof ? hessian.diagonal().maxCoeff() : 0.0;
@@ -224,8 +231,10 @@ double MinPolyhedronNewton::precision_floor()
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) largest = MAX(largest, fabs(atom->x[i][k]));
   MPI_Allreduce(&largest, &farthest, 1, MPI_DOUBLE, MPI_MAX, world);
-  double local[2] = {pair->contact_force_sum(), pair->contact_count()}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  RankSums sums(2, pair->reproducible());
+  pair->add_contact_sums(sums, 0);
+  double global[2];
+  sums.reduce(world, global);
   if (global[0] <= 0.0) return 0.0;
   return DBL_EPSILON * farthest * stiffest / (global[0] / global[1]);
 }
@@ -373,14 +382,17 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
   const double updated = radius;    // the radius rule's verdict on the accepted step
   while (neval < update->max_eval) {
     radius = 2.0 * reach;
-    move_by(-1.0);
     double predicted = 0.0, length = 0.0;
+    // the best state stays as it is until a longer step is found: undone and redone it would be
+    // off by rounding from the state whose forces atom->f holds, and from its ghost copies
     if (!solve_step(predicted, length) || length < 1.05 * reach) {
-      // no longer step: the forces of the best state are still those in atom->f
       step = best_step;
-      move_by(1.0);
       break;
     }
+    const std::vector<double> longer = step;
+    step = best_step;
+    move_by(-1.0);
+    step = longer;
     move_by(1.0);
     ecurrent = energy_force(0);
     neval++;

@@ -33,6 +33,8 @@
 #include "polyhedron_rotation.h"
 #include "update.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -46,7 +48,7 @@ static constexpr double MAX_EXPECTED_NEIGHBORS = 5000.0;
 /* ---------------------------------------------------------------------- */
 
 PairPolyhedronOverlap::PairPolyhedronOverlap(LAMMPS *lmp) :
-    Pair(lmp), exponent(2.0), rotate(1), rotmax(0.1), modulus(nullptr), avec(nullptr), force_sum(0.0),
+    Pair(lmp), exponent(2.0), rotate(1), rotmax(0.1), reproducible_sums(0), modulus(nullptr), avec(nullptr), force_sum(0.0),
     touching(0.0), largest_reduced(0.0), nmax_min(0),
     min_rot(nullptr), min_torque(nullptr)
 {
@@ -156,13 +158,18 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   force_sum = touching = largest_reduced = 0.0;
 
-  double **f = atom->f;
-  double **torque = atom->torque;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const unsigned want = PolyGeom::WANT_GRADIENT | (rotate ? PolyGeom::WANT_TORQUE : 0u);
   PolyGeom::Overlap ov;
+  const tagint *tag = atom->tag;
+  const bool exact = reproducible_sums != 0;
+  if (exact) {
+    shares.clear();
+    force_sum_exact = PolyGeom::ExactSum();
+    for (auto &sum : tally_exact) sum = PolyGeom::ExactSum();
+  }
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -182,32 +189,88 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
       const double reduced = ov.volume / vsum;
       const double de_dv = modulus[itype][jtype] * std::pow(reduced, exponent - 1.0);
       const Vec3 fi = -de_dv * ov.grad_xA;
-      f[i][0] += fi.x();
-      f[i][1] += fi.y();
-      f[i][2] += fi.z();
+      const Vec3 ti = -de_dv * ov.grad_rotA, tj = -de_dv * ov.grad_rotB;
       const bool tally_j = newton_pair || j < nlocal;
       // without newton_pair a pair with a ghost partner is computed on both ranks
       const double share = tally_j ? 1.0 : 0.5;
       force_sum += share * fi.norm();
       touching += share;
       largest_reduced = MAX(largest_reduced, reduced);
-      if (tally_j) {
-        f[j][0] -= fi.x();
-        f[j][1] -= fi.y();
-        f[j][2] -= fi.z();
-      }
-      if (rotate) {
-        for (int k = 0; k < 3; k++) torque[i][k] -= de_dv * ov.grad_rotA[k];
+      if (exact) {
+        force_sum_exact.add(share * fi.norm());
+        shares.push_back({i, tag[j], {del.x(), del.y(), del.z()}, {fi.x(), fi.y(), fi.z()}, {ti.x(), ti.y(), ti.z()}});
         if (tally_j)
-          for (int k = 0; k < 3; k++) torque[j][k] -= de_dv * ov.grad_rotB[k];
+          shares.push_back({j, tag[i], {-del.x(), -del.y(), -del.z()}, {-fi.x(), -fi.y(), -fi.z()}, {tj.x(), tj.y(), tj.z()}});
+      } else {
+        add_to_atom(i, fi, ti);
+        if (tally_j) add_to_atom(j, -fi, tj);
       }
       const double evdwl = eflag ? modulus[itype][jtype] * vsum * std::pow(reduced, exponent) / exponent : 0.0;
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fi.x(), fi.y(), fi.z(), del.x(), del.y(), del.z());
+      if (exact) {
+        tally_exact[0].add(share * evdwl);
+        const double v[6] = {del.x() * fi.x(), del.y() * fi.y(), del.z() * fi.z(),
+                             del.x() * fi.y(), del.x() * fi.z(), del.y() * fi.z()};
+        for (int k = 0; k < 6; k++) tally_exact[1 + k].add(share * v[k]);
+      }
     }
   }
   raise_kernel_failure();
+  if (exact) {
+    add_shares_in_order();
+    // the totals whole on rank 0: LAMMPS's sum over ranks then adds only zeros to them
+    RankSums totals(7, true);
+    for (int k = 0; k < 7; k++) totals.add(k, tally_exact[k]);
+    double total[7];
+    totals.reduce(world, total);
+    if (eflag_global) eng_vdwl = comm->me == 0 ? total[0] : 0.0;
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] = comm->me == 0 ? total[1 + k] : 0.0;
+  }
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::add_to_atom(int i, const Vec3 &force, const Vec3 &turn)
+{
+  for (int k = 0; k < 3; k++) atom->f[i][k] += force[k];
+  if (rotate)
+    for (int k = 0; k < 3; k++) atom->torque[i][k] += turn[k];
+}
+
+/* ----------------------------------------------------------------------
+   reproducible sums: each atom's pair forces and torques added in the order
+   of the partners' IDs (then of the separations, for periodic images of one
+   partner), which is the same on any number of ranks; with newton_pair off
+   every share is computed by the rank that owns its atom, from the same
+   coordinates, and the kernel's A/B symmetry gives both atoms of a pair the
+   same bits whichever rank computes it
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::add_shares_in_order()
+{
+  std::sort(shares.begin(), shares.end(), [](const PairShare &a, const PairShare &b) {
+    if (a.atom != b.atom) return a.atom < b.atom;
+    if (a.partner != b.partner) return a.partner < b.partner;
+    return std::lexicographical_compare(a.del, a.del + 3, b.del, b.del + 3);
+  });
+  for (const PairShare &s : shares) add_to_atom(s.atom, Vec3(s.f[0], s.f[1], s.f[2]), Vec3(s.t[0], s.t[1], s.t[2]));
+}
+
+/* ----------------------------------------------------------------------
+   this rank's terms of sum |F_ij| over touching pairs (at k) and of their
+   number (at k + 1), from the last compute
+------------------------------------------------------------------------- */
+
+void PairPolyhedronOverlap::add_contact_sums(RankSums &sums, int k) const
+{
+  if (reproducible_sums)
+    sums.add(k, force_sum_exact);
+  else
+    sums.add(k, force_sum);
+  sums.add(k + 1, touching);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -224,13 +287,13 @@ void PairPolyhedronOverlap::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style polyhedron/overlap [m] [rotate yes|no] [rotmax angle]
+   pair_style polyhedron/overlap [m] [rotate yes|no] [rotmax angle] [reproducible yes|no]
 ------------------------------------------------------------------------- */
 
 void PairPolyhedronOverlap::settings(int narg, char **arg)
 {
   int iarg = 0;
-  if (narg > 0 && strcmp(arg[0], "rotate") != 0 && strcmp(arg[0], "rotmax") != 0) {
+  if (narg > 0 && strcmp(arg[0], "rotate") != 0 && strcmp(arg[0], "rotmax") != 0 && strcmp(arg[0], "reproducible") != 0) {
     exponent = utils::numeric(FLERR, arg[0], false, lmp);
     if (!(exponent > 0.0)) error->all(FLERR, "Pair style polyhedron/overlap: exponent m must be > 0, not {}", arg[0]);
     iarg = 1;
@@ -241,6 +304,8 @@ void PairPolyhedronOverlap::settings(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "yes") != 0 && strcmp(arg[iarg + 1], "no") != 0)
         error->all(FLERR, "Pair style polyhedron/overlap: rotate takes yes or no, not {}", arg[iarg + 1]);
       rotate = strcmp(arg[iarg + 1], "yes") == 0;
+    } else if (strcmp(arg[iarg], "reproducible") == 0) {
+      reproducible_sums = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "rotmax") == 0) {
       rotmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(rotmax > 0.0)) error->all(FLERR, "Pair style polyhedron/overlap: rotmax must be > 0");
@@ -280,6 +345,10 @@ void PairPolyhedronOverlap::init_style()
 {
   avec = AtomVecPolyhedron::require(lmp, "Pair style polyhedron/overlap");
   neighbor->add_request(this);
+  // with newton_pair on, a ghost's share of a pair reaches its owner by a sum whose order follows
+  // the decomposition; off, the owner computes it itself
+  if (reproducible_sums && force->newton_pair)
+    error->all(FLERR, "Pair style polyhedron/overlap reproducible yes needs 'newton off' (newton_pair off)");
 
   // orientations become extra per-atom dofs; the request list is rebuilt for every minimize
   const double dmax = 2.0 * largest_circumradius();
@@ -381,7 +450,9 @@ void PairPolyhedronOverlap::read_restart(FILE *fp)
 void PairPolyhedronOverlap::write_restart_settings(FILE *fp)
 {
   fwrite(&exponent, sizeof(double), 1, fp);
-  fwrite(&rotate, sizeof(int), 1, fp);
+  // bit 1: reproducible, so restart files written before it existed read as before
+  const int flags = rotate | (reproducible_sums << 1);
+  fwrite(&flags, sizeof(int), 1, fp);
   fwrite(&rotmax, sizeof(double), 1, fp);
 }
 
@@ -397,6 +468,8 @@ void PairPolyhedronOverlap::read_restart_settings(FILE *fp)
   MPI_Bcast(&exponent, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&rotate, 1, MPI_INT, 0, world);
   MPI_Bcast(&rotmax, 1, MPI_DOUBLE, 0, world);
+  reproducible_sums = (rotate >> 1) & 1;
+  rotate &= 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -503,13 +576,19 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
       const int j = jlist[jj] & NEIGHMASK;
       const Vec3 del = pose_i.x - Vec3(atom->x[j][0], atom->x[j][1], atom->x[j][2]);
       if (del.squaredNorm() >= cutsq[type[i]][type[j]]) continue;
-      const PolyGeom::PairEnergyLaw law{modulus[type[i]][type[j]], exponent};
+      // reproducible: a pair once, by the owner of its lower ID, with that atom first, so that
+      // the same rank-independent coordinates give the block (a pair of images of one atom stays
+      // halved, both halves on the same rank)
+      if (reproducible_sums && j >= nlocal && tag[i] > tag[j]) continue;
+      const bool swap = reproducible_sums && tag[i] > tag[j];
+      const int a = swap ? j : i, b = swap ? i : j;
+      const PolyGeom::PairEnergyLaw law{modulus[type[a]][type[b]], exponent};
       bool touching = false;
       try {
-        touching = stiffness_only ? pair_hessian.stiffness(avec->shape(type[i]), pose_i, avec->shape(type[j]),
-                                                           pose(j), law, block, rotate != 0)
-                                  : pair_hessian.hessian(avec->shape(type[i]), pose_i, avec->shape(type[j]),
-                                                         pose(j), law, block, rotate != 0);
+        touching = stiffness_only ? pair_hessian.stiffness(avec->shape(type[a]), pose(a), avec->shape(type[b]),
+                                                           pose(b), law, block, rotate != 0)
+                                  : pair_hessian.hessian(avec->shape(type[a]), pose(a), avec->shape(type[b]),
+                                                         pose(b), law, block, rotate != 0);
       } catch (std::exception &e) {
         if (kernel_failure.empty())
           kernel_failure =
@@ -517,8 +596,9 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
       }
       if (!touching) continue;
       pairs++;
-      const double weight = (force->newton_pair || j < nlocal) ? 1.0 : 0.5;
-      const int atoms[2] = {i, j};
+      const bool both_ranks = !force->newton_pair && j >= nlocal && (!reproducible_sums || tag[i] == tag[j]);
+      const double weight = both_ranks ? 0.5 : 1.0;
+      const int atoms[2] = {a, b};
       for (int r = 0; r < 12; r++) {
         const int ra = atoms[r / 6], rk = r % 6;
         const double rscale = rk < 3 ? 1.0 : 1.0 / diameter(ra);

@@ -17,8 +17,10 @@ PairStyle(polyhedron/overlap,PairPolyhedronOverlap);
 #define LMP_PAIR_POLYHEDRON_OVERLAP_H
 
 #include "pair.h"
+#include "exact_sum.h"
 #include "polyhedron_hessian.h"
 #include "polyhedron_overlap.h"
+#include "rank_sums.h"
 
 #include <string>
 #include <vector>
@@ -72,6 +74,10 @@ class PairPolyhedronOverlap : public Pair {
   // this rank's share of sum |F_ij| over touching pairs and of their number, from the last compute
   double contact_force_sum() const { return force_sum; }
   double contact_count() const { return touching; }
+  // the same terms into sums (exact when reproducible): sum |F_ij| at k, their number at k + 1
+  void add_contact_sums(RankSums &sums, int k) const;
+  // reproducible yes: sums that do not depend on the number of ranks (see the doc page)
+  bool reproducible() const { return reproducible_sums != 0; }
   // this rank's largest overlap V / (V_i + V_j) in the last compute (0 when nothing touches)
   double largest_overlap() const { return largest_reduced; }
   // sqrt(mean over particles of gradient_sqr) / mean |F_ij| over touching pairs, from global sums:
@@ -87,12 +93,23 @@ class PairPolyhedronOverlap : public Pair {
   double exponent;      // m of E = Y V^m (V_i+V_j)^(1-m) / m
   int rotate;           // 1: torques and orientation dofs in the minimizer
   double rotmax;        // largest rotation (rad) of one line-search step
+  int reproducible_sums;    // 1: forces, torques, energy, virial and the minimizers' sums exact per term
   double **modulus;     // Y per type pair
   class AtomVecPolyhedron *avec;
   PolyGeom::OverlapCalculator calculator;
   PolyGeom::PairHessian pair_hessian;
 
   double force_sum, touching;    // see contact_force_sum()
+  // reproducible sums: each atom's share of a pair, added in partner order after the loop
+  struct PairShare {
+    int atom;
+    tagint partner;
+    double del[3], f[3], t[3];
+  };
+  std::vector<PairShare> shares;
+  PolyGeom::ExactSum force_sum_exact, tally_exact[7];    // sum |F_ij|; energy and virial
+  void add_to_atom(int i, const PolyGeom::Vec3 &force, const PolyGeom::Vec3 &turn);
+  void add_shares_in_order();
   double largest_reduced;        // see largest_overlap()
   int nmax_min;                  // length of the minimizer arrays
   double *min_rot, *min_torque;  // rotation coordinate u = D phi and its force, 3 per atom

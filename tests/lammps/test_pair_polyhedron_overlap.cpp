@@ -7,6 +7,7 @@
 #include "force.h"
 #include "modify.h"
 #include "pair.h"
+#include "pair_polyhedron_overlap.h"
 #include "polyhedron_overlap.h"
 #include "polyhedron_rotation.h"
 #include "neigh_list.h"
@@ -37,7 +38,8 @@ struct Snapshot {
 class PairPolyhedronOverlap : public LammpsTest {
  protected:
   // N random overlapping particles in a small periodic box, so that many pairs cross the boundary
-  void random_overlapping(const std::string &shape, int n, double phi, const std::string &newton = "on")
+  void random_overlapping(const std::string &shape, int n, double phi, const std::string &newton = "on",
+                          const std::string &pair_options = "")
   {
     command("units lj");
     command("newton " + newton);
@@ -48,7 +50,7 @@ class PairPolyhedronOverlap : public LammpsTest {
     command("create_box 1 box");
     command(fmt::format("create_atoms 1 random {} 7771 NULL", n));
     command("orient_polyhedra all random 3151");
-    command("pair_style polyhedron/overlap 2.0");
+    command("pair_style polyhedron/overlap 2.0" + pair_options);
     command("pair_coeff * * 1.0");
     command("thermo_modify norm no");
     command("min_modify line forcezero");
@@ -134,6 +136,43 @@ TEST_F(PairPolyhedronOverlap, NewtonOnAndOffAgree)
   EXPECT_NEAR(on.energy, off.energy, 1e-13 * on.energy);
   for (const auto &entry : on.ft)
     for (int k = 0; k < 6; k++) EXPECT_NEAR(entry.second[k], off.ft.at(entry.first)[k], 1e-12);
+}
+
+// Reproducible sums change how terms are added, not what they are: the same energy, forces, torques
+// and virial as the plain sums to rounding; newton_pair on is refused; a restart keeps the setting.
+// (That they are the same bits on any rank count is the ctest ReproducibleSums.BitwiseOnAnyRankCount.)
+TEST_F(PairPolyhedronOverlap, ReproducibleSumsAgreeWithPlainOnes)
+{
+  const auto virial_xx = [this]() {
+    command("compute virial all pressure NULL virial");
+    command("run 0 post no");
+    compute("virial")->compute_vector();
+    return compute("virial")->vector[0];
+  };
+  random_overlapping("octahedron", 20, 0.45, "off");
+  const Snapshot plain = snapshot();
+  const double plain_virial = virial_xx();
+  start();
+  random_overlapping("octahedron", 20, 0.45, "off", " reproducible yes");
+  const Snapshot exact = snapshot();
+  EXPECT_NEAR(exact.energy, plain.energy, 1e-13 * plain.energy);
+  for (const auto &entry : plain.ft)
+    for (int k = 0; k < 6; k++) EXPECT_NEAR(entry.second[k], exact.ft.at(entry.first)[k], 1e-12);
+  EXPECT_NEAR(virial_xx(), plain_virial, 1e-12 * std::abs(plain_virial));
+
+  command("write_restart exact.restart");
+  start();
+  command("newton off");
+  command("read_restart exact.restart");
+  auto *pair = dynamic_cast<LAMMPS_NS::PairPolyhedronOverlap *>(lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+  EXPECT_TRUE(pair->reproducible());
+  EXPECT_TRUE(pair->rotates());
+  EXPECT_EQ(energy(), exact.energy);
+
+  start();
+  random_overlapping("octahedron", 20, 0.45, "on", " reproducible yes");
+  EXPECT_THAT(error_of("run 0"), HasSubstr("reproducible yes needs 'newton off'"));
 }
 
 TEST_F(PairPolyhedronOverlap, VirialIsTheStrainDerivativeOfTheEnergy)
@@ -350,6 +389,7 @@ TEST_F(PairPolyhedronOverlap, BadArgumentsAreClearErrors)
   EXPECT_THAT(error_of("pair_style polyhedron/overlap -1"), HasSubstr("exponent m must be > 0"));
   EXPECT_THAT(error_of("pair_style polyhedron/overlap 2 rotate maybe"), HasSubstr("rotate takes yes or no"));
   EXPECT_THAT(error_of("pair_style polyhedron/overlap 2 spin yes"), HasSubstr("unknown keyword spin"));
+  EXPECT_THAT(error_of("pair_style polyhedron/overlap 2 reproducible maybe"), HasSubstr("boolean"));
   command("pair_style polyhedron/overlap");
   EXPECT_THAT(error_of("pair_coeff * * 0"), HasSubstr("modulus Y must be > 0"));
   command("pair_coeff * * 1");
