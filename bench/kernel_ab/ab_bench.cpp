@@ -25,7 +25,7 @@ bool in_regime(double v, Regime r)
 const std::vector<std::pair<Frame, Frame>> &poses(int solid, Regime r)
 {
   static std::map<int, std::vector<std::pair<Frame, Frame>>> cache;
-  auto &list = cache[3 * solid + r];
+  auto &list = cache[4 * solid + r];    // one list per solid and regime
   if (!list.empty()) return list;
   if (r == PACKING) {
     const std::string file = PackingBench::data_file(EXAMPLES_DIR, solid);
