@@ -71,10 +71,8 @@ class PairPolyhedronOverlap : public Pair {
   double diameter(int i) const;
   // |F_i|^2 + |torque_i / D_i|^2: the squared energy gradient of particle i in the minimizer's metric
   double gradient_sqr(int i) const;
-  // this rank's share of sum |F_ij| over touching pairs and of their number, from the last compute
-  double contact_force_sum() const { return force_sum; }
-  double contact_count() const { return touching; }
-  // the same terms into sums (exact when reproducible): sum |F_ij| at k, their number at k + 1
+  // this rank's terms of sum |F_ij| over touching pairs (at k) and of their number (at k + 1), from
+  // the last compute, into sums (exact when reproducible)
   void add_contact_sums(RankSums &sums, int k) const;
   // reproducible yes: sums that do not depend on the number of ranks (see the doc page)
   bool reproducible() const { return reproducible_sums != 0; }
@@ -99,7 +97,7 @@ class PairPolyhedronOverlap : public Pair {
   PolyGeom::OverlapCalculator calculator;
   PolyGeom::PairHessian pair_hessian;
 
-  double force_sum, touching;    // see contact_force_sum()
+  double force_sum, touching;    // see add_contact_sums()
   // reproducible sums: each atom's share of a pair, added in partner order after the loop
   struct PairShare {
     int atom;
