@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # usage: reproducible_ranks.sh LMP TEST_SOURCE_DIR POTENTIALS_DIR WORKDIR
 # pair_style polyhedron/overlap ... reproducible yes: the same bits on any number of ranks.
-# - fix jam's whole protocol (12 tetrahedra) on 1 and 2 ranks: its CSV and JSON byte for byte, the
-#   final write_data line for line;
+# - fix jam's whole protocol (12 tetrahedra, each rank count making its own start: create_atoms, then
+#   reset_atoms id sort yes) on 1 and 2 ranks: the start and the final write_data line for line, the
+#   CSV and JSON byte for byte;
 # - a polyhedron/newton relaxation of a dense start on 1, 3 and 4 ranks (other decompositions:
 #   3 x 1 x 1 and 2 x 2 x 1): the final positions, orientations, forces and torques (17 digits) and
 #   the energy and pressure.
@@ -12,20 +13,24 @@ set -euo pipefail
 lmp=$1 src=$2 potentials=$3 work=$4
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OPENBLAS_NUM_THREADS=1
 mkdir -p "$work" && cd "$work"
-rm -f jam_* data.* dump.* log.*
+rm -f jam_* data.* dump.* log.* start.*
 fail=0
 same() {    # what, file A, file B
   if cmp -s "$2" "$3"; then echo "same: $1"; else echo "FAIL: $1 differs ($2, $3)"; diff "$2" "$3" | head -6; fail=1; fi
 }
-"$lmp" -in "$src/in.reproducible_start" -log none -screen none -var potentials "$potentials" -var N 12 -var scale 1.0 -var start start.jam
 "$lmp" -in "$src/in.reproducible_start" -log none -screen none -var potentials "$potentials" -var N 12 -var scale 0.42 -var start start.dense
 for n in 1 2; do
+  # the start made on each rank count (create_atoms, then IDs in spatial order)
+  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_start" -log none -screen none -var potentials "$potentials" -var N 12 \
+    -var scale 1.0 -var start "start.jam$n"
+  LC_ALL=C sort "start.jam$n" > "start.jam$n.sorted"
   for r in yes no; do
     mpirun -np "$n" "$lmp" -in "$src/in.reproducible_jam" -log "log.jam_$r$n" -screen none -var potentials "$potentials" \
-      -var start start.jam -var reproducible "$r" -var out "$r$n"
+      -var start "start.jam$n" -var reproducible "$r" -var out "$r$n"
   done
   LC_ALL=C sort "data.yes$n" > "data.yes$n.sorted"
 done
+same "start (create_atoms, reset_atoms id sort yes), 1 and 2 ranks" start.jam1.sorted start.jam2.sorted
 same "fix jam CSV, 1 and 2 ranks" jam_yes1.csv jam_yes2.csv
 same "fix jam JSON, 1 and 2 ranks" jam_yes1.json jam_yes2.json
 same "final state (write_data), 1 and 2 ranks" data.yes1.sorted data.yes2.sorted
