@@ -6,7 +6,7 @@
 #   CSV and JSON byte for byte;
 # - a polyhedron/newton relaxation of a dense start on 1, 3 and 4 ranks (other decompositions:
 #   3 x 1 x 1 and 2 x 2 x 1): the final positions, orientations, forces and torques (17 digits) and
-#   the energy and pressure.
+#   the energy and pressure; 2000 polyhedron/fire iterations from the same start on 1 and 3 ranks, the same.
 # The same protocol with plain sums is run on 1 and 2 ranks and whether it differs is reported (the
 # plain sums' last bits follow the decomposition; that they differ is likely, not promised).
 set -euo pipefail
@@ -43,5 +43,12 @@ for n in 3 4; do
   same "relaxed state, forces and torques, 1 and $n ranks" dump.relax1 "dump.relax$n"
   same "energy and pressure, 1 and $n ranks" energy.relax1 "energy.relax$n"
 done
+for n in 1 3; do
+  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.fire$n" -screen none -var potentials "$potentials" \
+    -var start start.dense -var out "fire$n" -var style polyhedron/fire -var steps 2000 -var evals 2000
+  grep '^ENERGY' "log.fire$n" > "energy.fire$n"
+done
+same "2000 polyhedron/fire iterations: state, forces and torques, 1 and 3 ranks" dump.fire1 dump.fire3
+same "2000 polyhedron/fire iterations: energy and pressure, 1 and 3 ranks" energy.fire1 energy.fire3
 if cmp -s jam_no1.csv jam_no2.csv; then echo "plain sums: the same CSV on 1 and 2 ranks this time"; else echo "plain sums: the CSVs of 1 and 2 ranks differ, as they may"; fi
 exit $fail
