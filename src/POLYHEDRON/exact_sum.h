@@ -38,10 +38,10 @@ class ExactSum {
     if (x == 0.0) return;
     int exponent;
     const double fraction = std::frexp(std::fabs(x), &exponent);    // |x| = fraction 2^exponent
-    // |x| = mantissa 2^(exponent - 53) = (mantissa >> drop) 2^(bit - 1074), exactly
+    // |x| = mantissa 2^(exponent - 53) = mantissa 2^(bit - 1074), exactly
     auto mantissa = (std::uint64_t) std::ldexp(fraction, 53);
     int bit = exponent - 53 + 1074;
-    if (bit < 0) {    // subnormal: the bits shifted out are zero
+    if (bit < 0) {    // subnormal: mantissa >> -bit, whose bits shifted out are zero
       mantissa >>= -bit;
       bit = 0;
     }

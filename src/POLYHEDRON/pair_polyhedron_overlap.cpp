@@ -189,11 +189,11 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
       const double reduced = ov.volume / vsum;
       const double de_dv = modulus[itype][jtype] * std::pow(reduced, exponent - 1.0);
       const Vec3 fi = -de_dv * ov.grad_xA;
-      const Vec3 ti = -de_dv * ov.grad_rotA, tj = -de_dv * ov.grad_rotB;
+      const Vec3 ti = rotate ? Vec3(-de_dv * ov.grad_rotA) : Vec3::Zero();
+      const Vec3 tj = rotate ? Vec3(-de_dv * ov.grad_rotB) : Vec3::Zero();
       const bool tally_j = newton_pair || j < nlocal;
       // without newton_pair a pair with a ghost partner is computed on both ranks
       const double share = tally_j ? 1.0 : 0.5;
-      force_sum += share * fi.norm();
       touching += share;
       largest_reduced = MAX(largest_reduced, reduced);
       if (exact) {
@@ -202,14 +202,15 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
         if (tally_j)
           shares.push_back({j, tag[i], {-del.x(), -del.y(), -del.z()}, {-fi.x(), -fi.y(), -fi.z()}, {tj.x(), tj.y(), tj.z()}});
       } else {
+        force_sum += share * fi.norm();
         add_to_atom(i, fi, ti);
         if (tally_j) add_to_atom(j, -fi, tj);
       }
       const double evdwl = eflag ? modulus[itype][jtype] * vsum * std::pow(reduced, exponent) / exponent : 0.0;
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fi.x(), fi.y(), fi.z(), del.x(), del.y(), del.z());
-      if (exact) {
-        tally_exact[0].add(share * evdwl);
+      if (exact && eflag_global) tally_exact[0].add(share * evdwl);
+      if (exact && vflag_global) {
         const double v[6] = {del.x() * fi.x(), del.y() * fi.y(), del.z() * fi.z(),
                              del.x() * fi.y(), del.x() * fi.z(), del.y() * fi.z()};
         for (int k = 0; k < 6; k++) tally_exact[1 + k].add(share * v[k]);
@@ -217,8 +218,8 @@ void PairPolyhedronOverlap::compute(int eflag, int vflag)
     }
   }
   raise_kernel_failure();
-  if (exact) {
-    add_shares_in_order();
+  if (exact) add_shares_in_order();
+  if (exact && (eflag_global || vflag_global)) {
     // the totals whole on rank 0: LAMMPS's sum over ranks then adds only zeros to them
     RankSums totals(7, true);
     for (int k = 0; k < 7; k++) totals.add(k, tally_exact[k]);
@@ -582,13 +583,14 @@ int PairPolyhedronOverlap::hessian_triplets(std::vector<double> &triplets, bool 
       if (reproducible_sums && j >= nlocal && tag[i] > tag[j]) continue;
       const bool swap = reproducible_sums && tag[i] > tag[j];
       const int a = swap ? j : i, b = swap ? i : j;
+      const PolyGeom::Pose pose_a = swap ? pose(j) : pose_i, pose_b = swap ? pose_i : pose(j);
       const PolyGeom::PairEnergyLaw law{modulus[type[a]][type[b]], exponent};
       bool touching = false;
       try {
-        touching = stiffness_only ? pair_hessian.stiffness(avec->shape(type[a]), pose(a), avec->shape(type[b]),
-                                                           pose(b), law, block, rotate != 0)
-                                  : pair_hessian.hessian(avec->shape(type[a]), pose(a), avec->shape(type[b]),
-                                                         pose(b), law, block, rotate != 0);
+        touching = stiffness_only ? pair_hessian.stiffness(avec->shape(type[a]), pose_a, avec->shape(type[b]),
+                                                           pose_b, law, block, rotate != 0)
+                                  : pair_hessian.hessian(avec->shape(type[a]), pose_a, avec->shape(type[b]),
+                                                         pose_b, law, block, rotate != 0);
       } catch (std::exception &e) {
         if (kernel_failure.empty())
           kernel_failure =

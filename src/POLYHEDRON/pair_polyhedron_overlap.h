@@ -97,7 +97,7 @@ class PairPolyhedronOverlap : public Pair {
   PolyGeom::OverlapCalculator calculator;
   PolyGeom::PairHessian pair_hessian;
 
-  double force_sum, touching;    // see add_contact_sums()
+  double force_sum, touching;    // see add_contact_sums() (force_sum with plain sums only)
   // reproducible sums: each atom's share of a pair, added in partner order after the loop
   struct PairShare {
     int atom;
