@@ -253,7 +253,12 @@ void FixJam::write_results() const
 {
   const PolyGeom::JammingFit f = fit(), fb = fit(true);
   const auto &par = protocol.parameters();
+  // jam ... fit can ask before the protocol ends: the fits of the states so far, and the files say so
+  const bool finished = protocol.stage() == PolyGeom::JamStage::DONE;
   if (comm->me != 0) return;
+  if (!finished)
+    utils::logmesg(lmp, "jam: the protocol is not finished ({} states so far): the results below are interim\n",
+                   history.size());
   int expanded = 0, excluded = 0;
   for (const auto &r : history)
     if (r.stage == (int) PolyGeom::JamStage::EXPAND) {
@@ -289,6 +294,7 @@ void FixJam::write_results() const
   out << "{\n";
   out << fmt::format("  \"N\": {},\n", atom->natoms);
   out << fmt::format("  \"consolidated\": {},\n", protocol.consolidated() ? "true" : "false");
+  out << fmt::format("  \"finished\": {},\n", finished ? "true" : "false");
   out << fmt::format("  \"phi_J\": {},\n", fitted(f.threshold, f.phi_j, f.phi_j_ci95));
   out << fmt::format("  \"phi_J_bounded\": {},\n", f.bounded ? "true" : "false");
   out << fmt::format("  \"phi_J_window_spread\": {:.17g},\n", f.window_spread);

@@ -36,16 +36,25 @@ static constexpr std::size_t SAVED_DOUBLES = 9;    // per particle in save_parti
 
 /* ----------------------------------------------------------------------
    jam fix-ID [steps N]: run the protocol of fix-ID to its end, or for at
-   most N strain steps (the rest can follow after a restart)
+   most N strain steps (the rest can follow after a restart);
+   jam fix-ID fit: the fits of the states recorded so far, nothing relaxed
+   (the interim results of a long run, e.g. from its restart file)
 ------------------------------------------------------------------------- */
 
 void Jam::command(int narg, char **arg)
 {
-  if (narg != 1 && narg != 3) error->all(FLERR, "Illegal jam command: expected fix-ID [steps N]");
+  if (narg < 1 || narg > 3)
+    error->all(FLERR, "Illegal jam command: expected fix-ID [steps N] or fix-ID fit");
   Fix *named = modify->get_fix_by_id(arg[0]);
   if (!named) error->all(FLERR, "jam: no fix with ID {}", arg[0]);
   fix = dynamic_cast<FixJam *>(named);
   if (!fix) error->all(FLERR, "jam: fix {} is not a fix jam", arg[0]);
+  if (narg == 2) {
+    if (strcmp(arg[1], "fit") != 0)
+      error->all(FLERR, "Illegal jam command: unknown keyword {} (expected steps N or fit)", arg[1]);
+    fix->write_results();
+    return;
+  }
   int limit = -1;
   if (narg == 3) {
     if (strcmp(arg[1], "steps") != 0) error->all(FLERR, "Illegal jam command: unknown keyword {}", arg[1]);

@@ -185,6 +185,8 @@ TEST_F(FixJamTest, BadParametersAreClearErrors)
   EXPECT_THAT(error_of("jam sheared"), HasSubstr("modulus yes relaxes the sheared states to the relative residual"));
   command("unfix sheared");
   command("fix protocol all jam");
+  EXPECT_THAT(error_of("jam protocol fits"), HasSubstr("unknown keyword fits (expected steps N or fit)"));
+  EXPECT_THAT(error_of("jam protocol fit 3 4"), HasSubstr("expected fix-ID [steps N] or fix-ID fit"));
   command("pair_style none");
   EXPECT_THAT(error_of("jam protocol"), HasSubstr("requires pair_style polyhedron/overlap"));
 }
@@ -256,6 +258,43 @@ TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
   EXPECT_THAT(file_text("few.json"), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null"));
   EXPECT_THAT(logged, HasSubstr("phi_J = undefined ("));
   EXPECT_THAT(logged, ::testing::Not(HasSubstr("+- 0.000000")));
+}
+
+TEST_F(FixJamTest, InterimFitsUseTheStatesSoFarAndLeaveTheProtocolAlone)
+{
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file whole");
+  command("jam protocol");
+  const std::string whole_csv = file_text("whole.csv"), whole_json = file_text("whole.json");
+  ASSERT_THAT(whole_json, HasSubstr("\"finished\": true"));
+
+  start();
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 file parts");
+  command("log parts.log");
+  command("jam protocol fit");    // nothing recorded yet: undefined, never a crash or a zero
+  EXPECT_THAT(file_text("parts.json"), HasSubstr("\"phi_J\": {\"value\": null, \"ci95\": null, \"points\": 0}"));
+  // on until 3 expansion states are in equilibrium, the fewest a fit with an interval takes
+  auto fitted_so_far = [&]() {
+    int n = 0;
+    for (const auto &r : jam_fix()->history)
+      n += r.stage == (int) JamStage::EXPAND && !r.undone && jam_fix()->in_equilibrium(r) ? 1 : 0;
+    return n;
+  };
+  while (fitted_so_far() < 3 && jam_fix()->protocol.stage() != JamStage::DONE) command("jam protocol steps 1");
+  ASSERT_NE(jam_fix()->protocol.stage(), JamStage::DONE);
+  command("jam protocol fit");
+  command("log none");
+  const std::string interim = file_text("parts.json");
+  EXPECT_THAT(interim, HasSubstr("\"finished\": false"));
+  EXPECT_THAT(interim, HasSubstr("\"points\": 3}"));
+  EXPECT_THAT(file_text("parts.log"), HasSubstr("the results below are interim"));
+  EXPECT_THAT(file_text("parts.log"), HasSubstr("jam results: phi_J = "));
+  EXPECT_NE(interim, whole_json);
+  // the rest of the protocol as if no fit had been asked for: the same states and results, byte for byte
+  command("jam protocol");
+  EXPECT_EQ(file_text("parts.csv"), whole_csv);
+  EXPECT_EQ(file_text("parts.json"), whole_json);
 }
 
 TEST_F(FixJamTest, ShearProbesMeasureGOfEachFittedStateAndLeaveTheProtocolAlone)
