@@ -6,7 +6,9 @@
 #        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
 #        trust sphere (in.relax's default; the package's is diagonal 0.01); diagonal is krylov
 #        with min_modify trust diagonal 0.01, all with min_modify factor first; needed is diagonal with
-#        min_modify factor needed, the package's default since 2026-12-22)
+#        min_modify factor needed, the package's default since 2026-12-22; rule is needed with
+#        min_modify stretch rule, the package's default since 2026-12-22, fifteenth session; the
+#        others keep stretch length, the engine before it)
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 #        SNAPSHOT_TRUST=diagonal SNAPSHOT_FACTOR=needed bench/relax/run.sh ...   (snapshots made by today's
 #        engine, faster at N = 400; the N = 25 and 100 tables' snapshots: sphere, first)
@@ -53,7 +55,7 @@ PY
     for name in ${STYLES:-cg fire newton}; do
       tag=$shape-$n-$step-$name
       [ -f "$out/trace/$tag.log" ] && grep -q "^RELAXED" "$out/trace/$tag.log" && continue
-      subproblem=exact trust=sphere factor=first
+      subproblem=exact trust=sphere factor=first stretch=length
       case $name in
         cg) style=cg etol=1e-12 ftol=0 every=10 ;;
         fire) style=polyhedron/fire etol=0 ftol=1e-10 every=100 ;;
@@ -61,10 +63,11 @@ PY
         krylov) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov ;;
         diagonal) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal ;;
         needed) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal factor=needed ;;
+        rule) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov trust=diagonal factor=needed stretch=rule ;;
       esac
       "$lmp" -in "$here/in.relax" -var snapshot "$snapshot" -var scale "$scale" -var style "$style" -var dt 0.1 \
         -var etol $etol -var ftol $ftol -var maxeval "$(cap_for "$n")" -var every $every \
-        -var subproblem $subproblem -var trust $trust -var factor $factor -log "$out/trace/$tag.log" -screen none
+        -var subproblem $subproblem -var trust $trust -var factor $factor -var stretch $stretch -log "$out/trace/$tag.log" -screen none
     done
   done <<< "$steps"
 done

@@ -64,13 +64,14 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false), stretch_radius(false)
 {
 }
 
 /* ----------------------------------------------------------------------
    min_modify subproblem exact|krylov, min_modify stall steps drop,
-   min_modify trust sphere|diagonal floor, min_modify factor needed|first
+   min_modify trust sphere|diagonal floor, min_modify factor needed|first,
+   min_modify stretch rule|length
 ------------------------------------------------------------------------- */
 
 int MinPolyhedronNewton::modify_param(int narg, char **arg)
@@ -104,6 +105,16 @@ int MinPolyhedronNewton::modify_param(int narg, char **arg)
       factor_first = true;
     else
       error->all(FLERR, "min_modify factor {}: unknown choice, expected needed or first", arg[1]);
+    return 2;
+  }
+  if (strcmp(arg[0], "stretch") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify stretch", error);
+    if (strcmp(arg[1], "rule") == 0)
+      stretch_radius = false;
+    else if (strcmp(arg[1], "length") == 0)
+      stretch_radius = true;
+    else
+      error->all(FLERR, "min_modify stretch {}: unknown choice, expected rule or length", arg[1]);
     return 2;
   }
   if (strcmp(arg[0], "trust") == 0) {
@@ -158,9 +169,10 @@ void MinPolyhedronNewton::setup_style()
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
   if (comm->me == 0)
-    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {} factor {}\n",
+    utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {} factor {} stretch {}\n",
                    dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop,
-                   trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere", factor_first ? "first" : "needed");
+                   trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere", factor_first ? "first" : "needed",
+                   stretch_radius ? "length" : "rule");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -413,8 +425,11 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
     break;
   }
   if (stretched) extensions++;
-  // a longer step that failed says where the energy turns up, not that the model is poor
-  radius = MAX(updated, reach);
+  // min_modify stretch rule: the next model is trusted as far as the radius rule says, since a
+  // stretch shows that this model held along one direction, not that the next one holds that far
+  // (near jamming the next step there ran into contacts no model knows of, the energy up 1e4-fold,
+  // and the tries down from it cost factorizations: at N = 2000 3.5 times as many, bench/README.md)
+  radius = stretch_radius ? MAX(updated, reach) : updated;
 }
 
 /* ----------------------------------------------------------------------

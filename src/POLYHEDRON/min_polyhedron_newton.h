@@ -51,6 +51,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   bool hessian_current;        // gradient and Hessian are those of the current state
   bool saddle_found;           // at_saddle found the current state's Hessian indefinite
   bool factor_first;           // min_modify factor first: a Krylov model factors its Hessian at once
+  bool stretch_radius;         // min_modify stretch length: a stretched step's length is the next radius
   double saddle_shift;         // rank 0: the shift of the last indefinite step, where the next search starts
   double stiffest;             // largest diagonal entry of the last Hessian
   std::vector<double> step, triplets;                // step: all dofs, everywhere
