@@ -7,7 +7,7 @@
 #        trust sphere (in.relax's default; the package's is diagonal 0.01); diagonal is krylov
 #        with min_modify trust diagonal 0.01, all with min_modify factor first; needed is diagonal with
 #        min_modify factor needed, the package's default since 2026-12-22; rule is needed with
-#        min_modify stretch rule, the package's default since 2026-12-22, fifteenth session; the
+#        min_modify stretch rule, the package's default (auto) from N = 50 since 2026-12-22; the
 #        others keep stretch length, the engine before it)
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 #        SNAPSHOT_TRUST=diagonal SNAPSHOT_FACTOR=needed bench/relax/run.sh ...   (snapshots made by today's

@@ -64,26 +64,36 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false), stretch_radius(false)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false), stretch(STRETCH_AUTO), stretch_radius(false)
 {
+}
+
+/* ----------------------------------------------------------------------
+   min_modify KEYWORD VALUE with VALUE one of names: its index, else an
+   error naming the keyword, the value and the choices
+------------------------------------------------------------------------- */
+
+int MinPolyhedronNewton::keyword_choice(int narg, char **arg, const std::vector<std::string> &names, const char *what)
+{
+  if (narg < 2) utils::missing_cmd_args(FLERR, std::string("min_modify ") + arg[0], error);
+  for (std::size_t k = 0; k < names.size(); k++)
+    if (names[k] == arg[1]) return (int) k;
+  std::string expected = names.front();
+  for (std::size_t k = 1; k < names.size(); k++) expected += (k + 1 < names.size() ? ", " : " or ") + names[k];
+  error->all(FLERR, "min_modify {} {}: unknown {}, expected {}", arg[0], arg[1], what, expected);
+  return -1;
 }
 
 /* ----------------------------------------------------------------------
    min_modify subproblem exact|krylov, min_modify stall steps drop,
    min_modify trust sphere|diagonal floor, min_modify factor needed|first,
-   min_modify stretch rule|length
+   min_modify stretch auto|rule|length
 ------------------------------------------------------------------------- */
 
 int MinPolyhedronNewton::modify_param(int narg, char **arg)
 {
   if (strcmp(arg[0], "subproblem") == 0) {
-    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify subproblem", error);
-    if (strcmp(arg[1], "exact") == 0)
-      krylov = false;
-    else if (strcmp(arg[1], "krylov") == 0)
-      krylov = true;
-    else
-      error->all(FLERR, "min_modify subproblem {}: unknown solver, expected exact or krylov", arg[1]);
+    krylov = keyword_choice(narg, arg, {"exact", "krylov"}, "solver") == 1;
     return 2;
   }
   if (strcmp(arg[0], "stall") == 0) {
@@ -98,23 +108,11 @@ int MinPolyhedronNewton::modify_param(int narg, char **arg)
     return 3;
   }
   if (strcmp(arg[0], "factor") == 0) {
-    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify factor", error);
-    if (strcmp(arg[1], "needed") == 0)
-      factor_first = false;
-    else if (strcmp(arg[1], "first") == 0)
-      factor_first = true;
-    else
-      error->all(FLERR, "min_modify factor {}: unknown choice, expected needed or first", arg[1]);
+    factor_first = keyword_choice(narg, arg, {"needed", "first"}, "choice") == 1;
     return 2;
   }
   if (strcmp(arg[0], "stretch") == 0) {
-    if (narg < 2) utils::missing_cmd_args(FLERR, "min_modify stretch", error);
-    if (strcmp(arg[1], "rule") == 0)
-      stretch_radius = false;
-    else if (strcmp(arg[1], "length") == 0)
-      stretch_radius = true;
-    else
-      error->all(FLERR, "min_modify stretch {}: unknown choice, expected rule or length", arg[1]);
+    stretch = keyword_choice(narg, arg, {"auto", "rule", "length"}, "choice");    // STRETCH_AUTO, _RULE, _LENGTH
     return 2;
   }
   if (strcmp(arg[0], "trust") == 0) {
@@ -168,11 +166,16 @@ void MinPolyhedronNewton::setup_style()
                  fix->style);
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
+  // auto: a stretched step's length where a factorization is cheap (Eigen's simplicial LDL^T), the
+  // radius rule where factorizations take the time (bench/README.md, "The radius after a stretched step")
+  stretch_radius = stretch == STRETCH_LENGTH ||
+      (stretch == STRETCH_AUTO && ndof < PolyGeom::ShiftedFactor::SUPERNODAL_ROWS);
   if (comm->me == 0)
     utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {} factor {} stretch {}\n",
                    dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop,
                    trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere", factor_first ? "first" : "needed",
-                   stretch_radius ? "length" : "rule");
+                   stretch == STRETCH_AUTO ? fmt::format("auto ({})", stretch_radius ? "length" : "rule")
+                                            : std::string(stretch_radius ? "length" : "rule"));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -425,10 +428,11 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
     break;
   }
   if (stretched) extensions++;
-  // min_modify stretch rule: the next model is trusted as far as the radius rule says, since a
-  // stretch shows that this model held along one direction, not that the next one holds that far
-  // (near jamming the next step there ran into contacts no model knows of, the energy up 1e4-fold,
-  // and the tries down from it cost factorizations: at N = 2000 3.5 times as many, bench/README.md)
+  // min_modify stretch rule (auto: from 300 dofs on): the next model is trusted as far as the
+  // radius rule says, since a stretch shows that this model held along one direction, not that
+  // the next one holds that far (near jamming the next step there ran into contacts no model knows
+  // of, the energy up 1e4-fold, and the tries down from it cost factorizations: at N = 2000 3.5
+  // times as many, bench/README.md)
   radius = stretch_radius ? MAX(updated, reach) : updated;
 }
 

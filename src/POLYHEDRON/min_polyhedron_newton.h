@@ -21,6 +21,7 @@ MinimizeStyle(polyhedron/newton,MinPolyhedronNewton);
 #include "polyhedron_trust_region.h"
 
 #include <memory>
+#include <string>
 
 #include <vector>
 
@@ -38,6 +39,7 @@ class MinPolyhedronNewton : public MinPolyhedron {
   void reset_vectors() override;
   int iterate(int) override;
   int modify_param(int, char **) override;
+  int keyword_choice(int narg, char **arg, const std::vector<std::string> &names, const char *what);
 
  private:
   int ndof;                    // 6 per particle, by atom ID
@@ -51,7 +53,9 @@ class MinPolyhedronNewton : public MinPolyhedron {
   bool hessian_current;        // gradient and Hessian are those of the current state
   bool saddle_found;           // at_saddle found the current state's Hessian indefinite
   bool factor_first;           // min_modify factor first: a Krylov model factors its Hessian at once
-  bool stretch_radius;         // min_modify stretch length: a stretched step's length is the next radius
+  enum { STRETCH_AUTO, STRETCH_RULE, STRETCH_LENGTH };
+  int stretch;                 // min_modify stretch auto|rule|length
+  bool stretch_radius;         // this minimization: a stretched step's length is the next radius
   double saddle_shift;         // rank 0: the shift of the last indefinite step, where the next search starts
   double stiffest;             // largest diagonal entry of the last Hessian
   std::vector<double> step, triplets;                // step: all dofs, everywhere

@@ -20,11 +20,11 @@ namespace {
 
 // polyhedron/newton with the words after it as settings: "exact", min_modify subproblem exact (the
 // default is krylov); "sphere", min_modify trust sphere (the default is diagonal 0.01); "first",
-// min_modify factor first (the default is needed); "length", min_modify stretch length (the default
-// is rule)
+// min_modify factor first (the default is needed); "rule" and "length", min_modify stretch rule or
+// length (the default, auto, is length for these small systems)
 const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton sphere",
-                        "polyhedron/newton exact sphere", "polyhedron/newton first", "polyhedron/newton length",
-                        "polyhedron/fire"};
+                        "polyhedron/newton exact sphere", "polyhedron/newton first", "polyhedron/newton rule",
+                        "polyhedron/newton length", "polyhedron/fire"};
 
 }    // namespace
 
@@ -39,6 +39,7 @@ class MinPolyhedron : public LammpsTest, public ::testing::WithParamInterface<co
     if (style.find(" exact") != std::string::npos) command("min_modify subproblem exact");
     if (style.find(" sphere") != std::string::npos) command("min_modify trust sphere");
     if (style.find(" first") != std::string::npos) command("min_modify factor first");
+    if (style.find(" rule") != std::string::npos) command("min_modify stretch rule");
     if (style.find(" length") != std::string::npos) command("min_modify stretch length");
   }
 
@@ -238,7 +239,7 @@ TEST_P(MinPolyhedron, Refusals)
     EXPECT_THAT(error_of("min_modify trust diagonal 2"), HasSubstr("min_modify trust diagonal 2: the floor"));
     EXPECT_THAT(error_of("min_modify trust diagonal"), HasSubstr("min_modify trust diagonal"));
     EXPECT_THAT(error_of("min_modify factor sometimes"), HasSubstr("min_modify factor sometimes: unknown choice"));
-    EXPECT_THAT(error_of("min_modify stretch far"), HasSubstr("min_modify stretch far: unknown choice, expected rule or length"));
+    EXPECT_THAT(error_of("min_modify stretch far"), HasSubstr("min_modify stretch far: unknown choice, expected auto, rule or length"));
     EXPECT_THAT(error_of("min_modify factor"), HasSubstr("min_modify factor"));
     command("fix hold all setforce 0.0 0.0 0.0");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("cannot honour fix hold (setforce)"));
@@ -265,4 +266,4 @@ std::string style_name(const ::testing::TestParamInfo<const char *> &info)
 }    // namespace
 
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES), style_name);
-INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2], STYLES[3], STYLES[4], STYLES[5]), style_name);
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2], STYLES[3], STYLES[4], STYLES[5], STYLES[6]), style_name);
