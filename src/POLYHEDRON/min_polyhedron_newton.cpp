@@ -64,7 +64,7 @@ static constexpr double CURVATURE_RESOLUTION = 1.0e-7;
 /* ---------------------------------------------------------------------- */
 
 MinPolyhedronNewton::MinPolyhedronNewton(LAMMPS *lmp) :
-    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false), stretch(STRETCH_AUTO), stretch_radius(false)
+    MinPolyhedron(lmp), ndof(0), radius(0.0), hessians(0), factorizations(0), saddles(0), extensions(0), saddles_left(0), indefinite(false), hessian_current(false), saddle_found(false), saddle_shift(0.0), stiffest(0.0), krylov(true), stall_steps(STALL_STEPS), stall_drop(STALL_DROP), trust_floor(TRUST_FLOOR), factor_first(false), stretch(STRETCH_AUTO)
 {
 }
 
@@ -82,6 +82,19 @@ int MinPolyhedronNewton::keyword_choice(int narg, char **arg, const std::vector<
   for (std::size_t k = 1; k < names.size(); k++) expected += (k + 1 < names.size() ? ", " : " or ") + names[k];
   error->all(FLERR, "min_modify {} {}: unknown {}, expected {}", arg[0], arg[1], what, expected);
   return -1;
+}
+
+/* ----------------------------------------------------------------------
+   min_modify stretch: auto is the stretched step's length where a
+   factorization is cheap (Eigen's simplicial LDL^T), the radius rule where
+   factorizations take the time (bench/README.md, "The radius after a
+   stretched step")
+------------------------------------------------------------------------- */
+
+bool MinPolyhedronNewton::next_radius_from_stretch() const
+{
+  if (stretch == STRETCH_AUTO) return ndof < PolyGeom::ShiftedFactor::SUPERNODAL_ROWS;
+  return stretch == STRETCH_LENGTH;
 }
 
 /* ----------------------------------------------------------------------
@@ -166,16 +179,12 @@ void MinPolyhedronNewton::setup_style()
                  fix->style);
   ndof = 6 * (int) atom->natoms;
   step.assign(ndof, 0.0);
-  // auto: a stretched step's length where a factorization is cheap (Eigen's simplicial LDL^T), the
-  // radius rule where factorizations take the time (bench/README.md, "The radius after a stretched step")
-  stretch_radius = stretch == STRETCH_LENGTH ||
-      (stretch == STRETCH_AUTO && ndof < PolyGeom::ShiftedFactor::SUPERNODAL_ROWS);
   if (comm->me == 0)
     utils::logmesg(lmp, "  Parameters for polyhedron/newton: dmax {} rotations {} dofs {} subproblem {} stall {} {} trust {} factor {} stretch {}\n",
                    dmax, pair->rotates() ? "yes" : "no", ndof, krylov ? "krylov" : "exact", stall_steps, stall_drop,
                    trust_floor > 0.0 ? fmt::format("diagonal {}", trust_floor) : "sphere", factor_first ? "first" : "needed",
-                   stretch == STRETCH_AUTO ? fmt::format("auto ({})", stretch_radius ? "length" : "rule")
-                                            : std::string(stretch_radius ? "length" : "rule"));
+                   fmt::format(fmt::runtime(stretch == STRETCH_AUTO ? "auto ({})" : "{}"),
+                               next_radius_from_stretch() ? "length" : "rule"));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -433,7 +442,7 @@ void MinPolyhedronNewton::extend_step(double reach, double &residual)
   // the next one holds that far (near jamming the next step there ran into contacts no model knows
   // of, the energy up 1e4-fold, and the tries down from it cost factorizations: at N = 2000 3.5
   // times as many, bench/README.md)
-  radius = stretch_radius ? MAX(updated, reach) : updated;
+  radius = next_radius_from_stretch() ? MAX(updated, reach) : updated;
 }
 
 /* ----------------------------------------------------------------------

@@ -39,7 +39,6 @@ class MinPolyhedronNewton : public MinPolyhedron {
   void reset_vectors() override;
   int iterate(int) override;
   int modify_param(int, char **) override;
-  int keyword_choice(int narg, char **arg, const std::vector<std::string> &names, const char *what);
 
  private:
   int ndof;                    // 6 per particle, by atom ID
@@ -55,7 +54,6 @@ class MinPolyhedronNewton : public MinPolyhedron {
   bool factor_first;           // min_modify factor first: a Krylov model factors its Hessian at once
   enum { STRETCH_AUTO, STRETCH_RULE, STRETCH_LENGTH };
   int stretch;                 // min_modify stretch auto|rule|length
-  bool stretch_radius;         // this minimization: a stretched step's length is the next radius
   double saddle_shift;         // rank 0: the shift of the last indefinite step, where the next search starts
   double stiffest;             // largest diagonal entry of the last Hessian
   std::vector<double> step, triplets;                // step: all dofs, everywhere
@@ -71,6 +69,8 @@ class MinPolyhedronNewton : public MinPolyhedron {
   std::unique_ptr<PolyGeom::TrustRegionSubproblem> model;    // rank 0: the factored model of the last Hessian
 
   int newton_iterations(int maxiter);
+  int keyword_choice(int narg, char **arg, const std::vector<std::string> &names, const char *what);
+  bool next_radius_from_stretch() const;    // min_modify stretch, auto resolved for this ndof
   void gather_gradient();
   void gather_hessian();
   bool solve_step(double &predicted, double &length);
