@@ -121,7 +121,9 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
     return false;
   Integrals sums;
   // the torque and contact sums only where asked for
-  if (want & WANT_CONTACT)
+  if (npoly_ == 4)
+    integrate_tetrahedron(sums, want & WANT_CONTACT);
+  else if (want & WANT_CONTACT)
     integrate<true, true>(sums);
   else if (want & WANT_TORQUE)
     integrate<false, true>(sums);
@@ -447,6 +449,59 @@ template <bool CONTACT, bool TORQUE> void OverlapCalculator::integrate(Integrals
   for (int label = 0; label < nfx + nfy_; ++label) {
     if (area2[label] > 0.0) faces_[nfaces_++] = {label, 0.5 * area2[label]};
     area2[label] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the same sums when x ∩ y is a tetrahedron (4 vertices: the graph is K4,
+   4 triangular faces, one per label), which most shallow contacts of
+   tetrahedra are (a vertex past a face, or two edges crossing): per face
+   instead of per slot. The face of label face[s] of vertex 0 does not hold
+   nbr[s + 2], so it is the face opposite that vertex; the fourth is opposite
+   vertex 0. With ref the vertex mean, the tetrahedron's centroid, the first
+   moment about ref is zero and each face's centroid is (4 ref - p_k) / 3.
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool contact)
+{
+  const ConvexShape &x = *x_;
+  const GraphVertex *poly = poly_;
+  const int nfx = (int) x.faces.size();
+  int label[4];    // label[k]: the face opposite vertex k
+  for (int s = 0; s < 3; ++s) label[poly[0].nbr[(s + 2) % 3]] = poly[0].face[s];
+  const int *f1 = poly[poly[0].nbr[0]].face.data();
+  label[0] = f1[0] != poly[0].face[0] && f1[0] != poly[0].face[1] && f1[0] != poly[0].face[2] ? f1[0]
+           : f1[1] != poly[0].face[0] && f1[1] != poly[0].face[1] && f1[1] != poly[0].face[2] ? f1[1]
+                                                                                                : f1[2];
+  const Vec3 ref = 0.25 * (poly[0].pos + poly[1].pos + poly[2].pos + poly[3].pos);
+  Vec3 rel[4];
+  for (int k = 0; k < 4; ++k) rel[k] = poly[k].pos - ref;
+  double volume3 = 0.0;
+  Vec3 grad = Vec3::Zero(), rot3 = Vec3::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const int l = label[k];
+    const bool own = l < nfx;
+    const Vec3 &n = own ? x.normals[l] : ny_[l - nfx];
+    const double height = (own ? x.offsets[l] : dy_[l - nfx]) - n.dot(ref);
+    const Vec3 &a = rel[(k + 1) & 3], &b = rel[(k + 2) & 3], &c = rel[(k + 3) & 3];
+    const double area = 0.5 * std::abs(n.dot((b - a).cross(c - a)));
+    volume3 += area * height;
+    if (own) {
+      grad += area * n;
+      rot3 += area * (-rel[k]).cross(n);    // (face centroid - ref) = -rel[k] / 3
+    }
+    if (contact) face_area2_[l] = 2.0 * area;
+  }
+  sums.volume = volume3 / 3.0;
+  sums.grad = grad;
+  sums.rot_x = ref.cross(grad) + rot3 / 3.0;
+  sums.ref = ref;
+  sums.moment = Vec3::Zero();
+  if (!contact) return;
+  nfaces_ = 0;
+  for (int l = 0; l < nfx + nfy_; ++l) {
+    if (face_area2_[l] > 0.0) faces_[nfaces_++] = {l, 0.5 * face_area2_[l]};
+    face_area2_[l] = 0.0;
   }
 }
 

@@ -28,7 +28,9 @@
        dV/dθ_x   = Σ_{f in x} A_f (c_f - x_x) × n_f,  and for y with y's faces,
    which is t × dV/dx_x - dV/dθ_x since over the closed surface of x∩y the
    area vectors and their moments sum to zero. All are summed in one pass
-   over the polytope's vertex slots, no face stored (integrate()). Work
+   over the polytope's vertex slots, no face stored (integrate()), or, when
+   x∩y is a tetrahedron (most shallow contacts of tetrahedra and cubes), over
+   its four faces (integrate_tetrahedron()). Work
    happens in x's body frame, where its vertices are exact.
 
    Degeneracies: signed distances within SNAP_TOLERANCE of a plane count as
@@ -124,6 +126,7 @@ class OverlapCalculator {
   template <class Distance> Cut clip(const GraphVertex *src, int &size, GraphVertex *dst, int label, Distance distance);
   void link_caps(GraphVertex *poly, int first_new, int n);
   template <bool CONTACT, bool TORQUE> void integrate(Integrals &sums);
+  void integrate_tetrahedron(Integrals &sums, bool contact);
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;

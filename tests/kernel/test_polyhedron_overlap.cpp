@@ -181,6 +181,29 @@ TEST(PolyhedronOverlapHardCases, VertexOnEdge)
   expect_gradients_match_finite_differences(cube, at(Vec3::Zero(), qa), cube, pb, 1e-7);
 }
 
+TEST(PolyhedronOverlapHardCases, CrossingEdgesOfTetrahedraCutATetrahedron)
+{
+  // The tetrahedron's vertices are (+-c, +-c, +-c) with an even number of minus signs, so its edge
+  // at x = c runs along (0, 1, 1) and the edge at x = -c along (0, 1, -1). Shifted by 2c - h along
+  // x, B's edge crosses A's at right angles: A ∩ B is {|y + z| <= x - c + h, |y - z| <= c - x},
+  // a tetrahedron of volume h^3 / 3 with dV/dx_A = (h^2, 0, 0), the most common shallow contact
+  // of tetrahedra (the kernel's per-face sums for 4-vertex intersections).
+  const ConvexShape &tetra = platonic("tetrahedron");
+  const double c = tetra.vertices[0].x();
+  EXPECT_EQ(volume(tetra, at(Vec3::Zero()), tetra, at(Vec3(2 * c, 0.0, 0.0))), 0.0);
+  for (double h : {1e-6, 1e-3, 0.1}) {
+    const Overlap o = overlap(tetra, at(Vec3::Zero()), tetra, at(Vec3(2 * c - h, 0.0, 0.0)));
+    const double rel = 3e-15 / h;    // the depth is known to the rounding of 2c - h
+    EXPECT_NEAR(o.volume, h * h * h / 3, rel * h * h * h);
+    EXPECT_NEAR((o.grad_xA - Vec3(h * h, 0.0, 0.0)).norm(), 0.0, rel * h * h);
+    EXPECT_NEAR(o.depth, h / 3, rel * h);
+    EXPECT_EQ(o.topology, Topology::EDGE_EDGE);
+  }
+  const Pose tilted = at(Vec3(2 * c - 0.1, 0.02, -0.01), axis_angle(0.05, Vec3(0.3, 1, 0.2)));
+  EXPECT_NEAR(volume(tetra, at(Vec3::Zero()), tetra, tilted), PolyTest::oracle_volume(tetra, at(Vec3::Zero()), tetra, tilted), 1e-15);
+  expect_gradients_match_finite_differences(tetra, at(Vec3::Zero()), tetra, tilted, 1e-7);
+}
+
 TEST(PolyhedronOverlapHardCases, IdenticalPosesGiveTheParticleVolume)
 {
   for (const char *name : NAMES) {
