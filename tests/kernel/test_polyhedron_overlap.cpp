@@ -186,8 +186,8 @@ TEST(PolyhedronOverlapHardCases, CrossingEdgesOfTetrahedraCutATetrahedron)
   // The tetrahedron's vertices are (+-c, +-c, +-c) with an even number of minus signs, so its edge
   // at x = c runs along (0, 1, 1) and the edge at x = -c along (0, 1, -1). Shifted by 2c - h along
   // x, B's edge crosses A's at right angles: A ∩ B is {|y + z| <= x - c + h, |y - z| <= c - x},
-  // a tetrahedron of volume h^3 / 3 with dV/dx_A = (h^2, 0, 0), the most common shallow contact
-  // of tetrahedra (the kernel's per-face sums for 4-vertex intersections).
+  // a tetrahedron of volume h^3 / 3 with dV/dx_A = (h^2, 0, 0) and centroid (c - h / 2, 0, 0), the
+  // most common shallow contact of tetrahedra (the kernel's per-face sums for 4-vertex intersections).
   const ConvexShape &tetra = platonic("tetrahedron");
   const double c = tetra.vertices[0].x();
   EXPECT_EQ(volume(tetra, at(Vec3::Zero()), tetra, at(Vec3(2 * c, 0.0, 0.0))), 0.0);
@@ -197,6 +197,7 @@ TEST(PolyhedronOverlapHardCases, CrossingEdgesOfTetrahedraCutATetrahedron)
     EXPECT_NEAR(o.volume, h * h * h / 3, rel * h * h * h);
     EXPECT_NEAR((o.grad_xA - Vec3(h * h, 0.0, 0.0)).norm(), 0.0, rel * h * h);
     EXPECT_NEAR(o.depth, h / 3, rel * h);
+    EXPECT_NEAR((o.centroid - Vec3(c - h / 2, 0.0, 0.0)).norm(), 0.0, 3e-15);
     EXPECT_EQ(o.topology, Topology::EDGE_EDGE);
   }
   const Pose tilted = at(Vec3(2 * c - 0.1, 0.02, -0.01), axis_angle(0.05, Vec3(0.3, 1, 0.2)));
