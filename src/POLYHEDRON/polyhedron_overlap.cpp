@@ -6,6 +6,7 @@
 #include "polyhedron_overlap.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,14 @@ const char *topology_name(Topology t)
 namespace {
 
   inline double snapped(double s, double tol) { return std::abs(s) <= tol ? 0.0 : s; }
+
+  // the one label of `faces` that `other` does not hold (two vertices of a tetrahedron share two)
+  int label_missing_from(const std::array<int, 3> &faces, const std::array<int, 3> &other)
+  {
+    for (const int label : faces)
+      if (std::find(other.begin(), other.end(), label) == other.end()) return label;
+    return faces[2];
+  }
 
   enum class Feature { FACE, EDGE, VERTEX, COMPLEX };
 
@@ -444,12 +453,7 @@ template <bool CONTACT, bool TORQUE> void OverlapCalculator::integrate(Integrals
   sums.ref = ref;
   if (!CONTACT) return;
   sums.moment = moment24 / 24.0;
-  // in label order, putting each label back to its reset state
-  nfaces_ = 0;
-  for (int label = 0; label < nfx + nfy_; ++label) {
-    if (area2[label] > 0.0) faces_[nfaces_++] = {label, 0.5 * area2[label]};
-    area2[label] = 0.0;
-  }
+  collect_faces();
 }
 
 /* ----------------------------------------------------------------------
@@ -469,10 +473,7 @@ void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool contact)
   const int nfx = (int) x.faces.size();
   int label[4];    // label[k]: the face opposite vertex k
   for (int s = 0; s < 3; ++s) label[poly[0].nbr[(s + 2) % 3]] = poly[0].face[s];
-  const int *f1 = poly[poly[0].nbr[0]].face.data();
-  label[0] = f1[0] != poly[0].face[0] && f1[0] != poly[0].face[1] && f1[0] != poly[0].face[2] ? f1[0]
-           : f1[1] != poly[0].face[0] && f1[1] != poly[0].face[1] && f1[1] != poly[0].face[2] ? f1[1]
-                                                                                                : f1[2];
+  label[0] = label_missing_from(poly[poly[0].nbr[0]].face, poly[0].face);
   const Vec3 ref = 0.25 * (poly[0].pos + poly[1].pos + poly[2].pos + poly[3].pos);
   Vec3 rel[4];
   for (int k = 0; k < 4; ++k) rel[k] = poly[k].pos - ref;
@@ -497,11 +498,20 @@ void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool contact)
   sums.rot_x = ref.cross(grad) + rot3 / 3.0;
   sums.ref = ref;
   sums.moment = Vec3::Zero();
-  if (!contact) return;
+  if (contact) collect_faces();
+}
+
+/* ----------------------------------------------------------------------
+   the faces of x ∩ y with their areas (face_area2_, twice each label's
+   area) in label order, putting each label back to its reset state
+------------------------------------------------------------------------- */
+
+void OverlapCalculator::collect_faces()
+{
   nfaces_ = 0;
-  for (int l = 0; l < nfx + nfy_; ++l) {
-    if (face_area2_[l] > 0.0) faces_[nfaces_++] = {l, 0.5 * face_area2_[l]};
-    face_area2_[l] = 0.0;
+  for (int label = 0; label < (int) x_->faces.size() + nfy_; ++label) {
+    if (face_area2_[label] > 0.0) faces_[nfaces_++] = {label, 0.5 * face_area2_[label]};
+    face_area2_[label] = 0.0;
   }
 }
 

@@ -127,6 +127,7 @@ class OverlapCalculator {
   void link_caps(GraphVertex *poly, int first_new, int n);
   template <bool CONTACT, bool TORQUE> void integrate(Integrals &sums);
   void integrate_tetrahedron(Integrals &sums, bool contact);
+  void collect_faces();
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
   double snap_ = 0.0;
