@@ -131,7 +131,7 @@ bool OverlapCalculator::compute_snapped(const ConvexShape &a, const Pose &pa, co
   Integrals sums;
   // the torque and contact sums only where asked for
   if (npoly_ == 4)
-    integrate_tetrahedron(sums, want & WANT_CONTACT);
+    integrate_tetrahedron(sums, want & (WANT_TORQUE | WANT_CONTACT), want & WANT_CONTACT);
   else if (want & WANT_CONTACT)
     integrate<true, true>(sums);
   else if (want & WANT_TORQUE)
@@ -466,7 +466,7 @@ template <bool CONTACT, bool TORQUE> void OverlapCalculator::integrate(Integrals
    moment about ref is zero and each face's centroid is (4 ref - p_k) / 3.
 ------------------------------------------------------------------------- */
 
-void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool contact)
+void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool torque, bool contact)
 {
   const ConvexShape &x = *x_;
   const GraphVertex *poly = poly_;
@@ -489,13 +489,13 @@ void OverlapCalculator::integrate_tetrahedron(Integrals &sums, bool contact)
     volume3 += area * height;
     if (own) {
       grad += area * n;
-      rot3 += area * (-rel[k]).cross(n);    // (face centroid - ref) = -rel[k] / 3
+      if (torque) rot3 += area * (-rel[k]).cross(n);    // (face centroid - ref) = -rel[k] / 3
     }
     if (contact) face_area2_[l] = 2.0 * area;
   }
   sums.volume = volume3 / 3.0;
   sums.grad = grad;
-  sums.rot_x = ref.cross(grad) + rot3 / 3.0;
+  if (torque) sums.rot_x = ref.cross(grad) + rot3 / 3.0;
   sums.ref = ref;
   sums.moment = Vec3::Zero();
   if (contact) collect_faces();

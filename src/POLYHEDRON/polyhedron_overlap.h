@@ -126,7 +126,7 @@ class OverlapCalculator {
   template <class Distance> Cut clip(const GraphVertex *src, int &size, GraphVertex *dst, int label, Distance distance);
   void link_caps(GraphVertex *poly, int first_new, int n);
   template <bool CONTACT, bool TORQUE> void integrate(Integrals &sums);
-  void integrate_tetrahedron(Integrals &sums, bool contact);
+  void integrate_tetrahedron(Integrals &sums, bool torque, bool contact);
   void collect_faces();
   Topology classify(const ConvexShape &x, const ConvexShape &y, const Vec3 &normal, double area);
 
