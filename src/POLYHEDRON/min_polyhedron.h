@@ -31,6 +31,10 @@ class MinPolyhedron : public Min {
   double residual_floor() const { return floor_estimate; }
 
  protected:
+  // energy changes this small relative to the energy are rounding, not a trend (near jamming the
+  // overlap volumes' rounding reaches a few 1e-12 of the energy)
+  static constexpr double ENERGY_RESOLUTION = 1.0e-11;
+
   class PairPolyhedronOverlap *pair;
   double floor_estimate;
 

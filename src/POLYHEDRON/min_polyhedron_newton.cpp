@@ -44,9 +44,6 @@
 
 using namespace LAMMPS_NS;
 
-// energy changes this small relative to the energy are rounding, not a trend (near jamming the
-// overlap volumes' rounding reaches a few 1e-12 of the energy)
-static constexpr double ENERGY_RESOLUTION = 1.0e-11;
 // min_modify stall's defaults: accepted steps in a row that must at least halve the residual or
 // lower the energy by STALL_DROP of itself
 static constexpr int STALL_STEPS = 200;

@@ -6,7 +6,8 @@
 #   CSV and JSON byte for byte;
 # - a polyhedron/newton relaxation of a dense start on 1, 3 and 4 ranks (other decompositions:
 #   3 x 1 x 1 and 2 x 2 x 1): the final positions, orientations, forces and torques (17 digits) and
-#   the energy and pressure; 2000 polyhedron/fire iterations from the same start on 1 and 3 ranks, the same.
+#   the energy and pressure; 2000 polyhedron/fire and 300 polyhedron/cg iterations from the same start on 1
+#   and 3 ranks, the same.
 # The same protocol with plain sums is run on 1 and 2 ranks and whether it differs is reported (the
 # plain sums' last bits follow the decomposition; that they differ is likely, not promised).
 set -euo pipefail
@@ -50,5 +51,12 @@ for n in 1 3; do
 done
 same "2000 polyhedron/fire iterations: state, forces and torques, 1 and 3 ranks" dump.fire1 dump.fire3
 same "2000 polyhedron/fire iterations: energy and pressure, 1 and 3 ranks" energy.fire1 energy.fire3
+for n in 1 3; do
+  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.cg$n" -screen none -var potentials "$potentials" \
+    -var start start.dense -var out "cg$n" -var style polyhedron/cg -var steps 300 -var evals 3000
+  grep '^ENERGY' "log.cg$n" > "energy.cg$n"
+done
+same "300 polyhedron/cg iterations: state, forces and torques, 1 and 3 ranks" dump.cg1 dump.cg3
+same "300 polyhedron/cg iterations: energy and pressure, 1 and 3 ranks" energy.cg1 energy.cg3
 if cmp -s jam_no1.csv jam_no2.csv; then echo "plain sums: the same CSV on 1 and 2 ranks this time"; else echo "plain sums: the CSVs of 1 and 2 ranks differ, as they may"; fi
 exit $fail

@@ -23,7 +23,7 @@ std::string fuzz_line(std::mt19937_64 &rng)
     case 0: return "pair_style polyhedron/overlap " + n + pick(rng, {"", " rotate yes", " rotate no", " rotate maybe", " rotmax " + n2, " bogus 1"});
     case 1: return "pair_coeff " + pick(rng, {"*", "1", "2", "3", "0"}) + " " + pick(rng, {"*", "1", "2", "9"}) + " " + n;
     case 2: return "compute c" + std::to_string(rng() % 3) + " all " + pick(rng, {"polyhedron/contacts", "polyhedron/fnorm", "polyhedron/phi", "polyhedron/contact/local"}) + pick(rng, {"", " relative", " junk"});
-    case 3: return "min_style " + pick(rng, {"polyhedron/newton", "polyhedron/fire", "cg", "polyhedron/bogus"});
+    case 3: return "min_style " + pick(rng, {"polyhedron/newton", "polyhedron/fire", "polyhedron/cg", "cg", "polyhedron/bogus"});
     case 4: return "min_modify " + pick(rng, {"integrator verlet", "norm max", "norm two", "dmax " + n, "line forcezero", "tmax " + n});
     case 5: return "minimize " + pick(rng, {"0", "1e-12", n}) + " " + pick(rng, {"0", "1e-10", n2}) + " 30 200";
     case 6: return "fix f all jam " + pick(rng, {"target", "strain", "gamma", "floor", "etol", "etol_consolidate", "etol_expand", "ftol", "backoff", "maxiter", "maxeval", "maxsteps", "file", "bogus"}) + " " + n;

@@ -24,7 +24,7 @@ namespace {
 // length (the default, auto, is length for these small systems)
 const char *STYLES[] = {"polyhedron/newton", "polyhedron/newton exact", "polyhedron/newton sphere",
                         "polyhedron/newton exact sphere", "polyhedron/newton first", "polyhedron/newton rule",
-                        "polyhedron/newton length", "polyhedron/fire"};
+                        "polyhedron/newton length", "polyhedron/fire", "polyhedron/cg"};
 
 }    // namespace
 
@@ -248,7 +248,7 @@ TEST_P(MinPolyhedron, Refusals)
     command("group second id 2");
     command("delete_atoms group second compress no");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("needs IDs 1 to N"));
-  } else {
+  } else if (std::string(GetParam()) == "polyhedron/fire") {
     command("min_modify integrator verlet");
     EXPECT_THAT(error_of("minimize 0 1e-10 100 100"), HasSubstr("eulerimplicit only"));
   }
