@@ -2,7 +2,8 @@
 # Relaxation benchmark: the same near-jamming states relaxed by min_style cg (line forcezero),
 # polyhedron/fire and polyhedron/newton, back to back on one machine, one rank.
 # usage: bench/relax/run.sh OUT_DIR [shape:N ...]   (default: the five solids at N = 25, tetrahedron:100)
-#        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; newton is
+#        STYLES="newton krylov" bench/relax/run.sh ...   (default: cg fire newton; pcg is polyhedron/cg, the
+#        paper's CG and line search, with the paper's D_E = 1e-12 alone, as cg; newton is
 #        polyhedron/newton with min_modify subproblem exact, krylov with subproblem krylov, both with
 #        trust sphere (in.relax's default; the package's is diagonal 0.01); diagonal is krylov
 #        with min_modify trust diagonal 0.01, all with min_modify factor first; needed is diagonal with
@@ -58,6 +59,7 @@ PY
       subproblem=exact trust=sphere factor=first stretch=length
       case $name in
         cg) style=cg etol=1e-12 ftol=0 every=10 ;;
+        pcg) style=polyhedron/cg etol=1e-12 ftol=0 every=10 ;;
         fire) style=polyhedron/fire etol=0 ftol=1e-10 every=100 ;;
         newton) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 ;;
         krylov) style=polyhedron/newton etol=1e-12 ftol=1e-10 every=1 subproblem=krylov ;;

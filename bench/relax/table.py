@@ -76,7 +76,8 @@ def main():
     cols = 3
     rows = (len(keys) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3 * rows), squeeze=False)
-    colours = {"cg": "C0", "fire": "C1", "newton": "C2", "krylov": "C3", "diagonal": "C4", "needed": "C5"}
+    colours = {"cg": "C0", "fire": "C1", "newton": "C2", "krylov": "C3", "diagonal": "C4", "needed": "C5", "rule": "C6",
+               "pcg": "C7"}
     for ax, key in zip(axes.flat, keys):
         for r in runs:
             if (r["system"], r["N"], r["step"]) == key and r["trace"]:

@@ -197,6 +197,40 @@ TEST_P(MinPolyhedronNewton, ASlowRelaxationStopsAsStalled)
   EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::MAXITER);
 }
 
+// polyhedron/cg's D_E is relative: where LAMMPS's cg adds 1e-8 to the energy in its etol test
+class MinPolyhedronCG : public MinPolyhedron {};
+
+TEST_P(MinPolyhedronCG, TheEnergyCriterionIsFreeOfTheEnergyScale)
+{
+  cube_crystal(3, 0.98);
+  command("displace_atoms all random 0.01 0.01 0.01 4321");
+  command("orient_polyhedra all perturb 0.02 8765");
+  command("write_restart crystal.restart");
+  // the modulus Y scales every energy and force; the paper's CG and line search scale with it
+  const auto relax = [&](const std::string &style, double modulus) {
+    command("clear");
+    command("read_restart crystal.restart");
+    command("pair_style polyhedron/overlap 2.0");
+    command(fmt::format("pair_coeff * * {}", modulus));
+    command("thermo_modify norm no");
+    command("min_style " + style);
+    if (style == "cg") command("min_modify line forcezero");
+    command("minimize 1e-8 0 100000 1000000");
+    return std::make_pair(energy() / modulus, (int) lmp->update->minimize->niter);
+  };
+  const auto [stiff, stiff_iterations] = relax("polyhedron/cg", 1.0);
+  const auto [soft, soft_iterations] = relax("polyhedron/cg", 1e-9);
+  EXPECT_EQ(stop_condition(), LAMMPS_NS::Min::ETOL);
+  EXPECT_GT(stiff_iterations, 20);
+  EXPECT_NEAR(soft_iterations, stiff_iterations, 0.1 * stiff_iterations);
+  EXPECT_NEAR(soft, stiff, 1e-6 * stiff);
+  // LAMMPS's cg: at Y = 1e-9 its etol test is met by the absolute 1e-8 long before
+  const auto [cg_stiff, cg_stiff_iterations] = relax("cg", 1.0);
+  const auto [cg_soft, cg_soft_iterations] = relax("cg", 1e-9);
+  EXPECT_LT(cg_soft_iterations, cg_stiff_iterations / 2) << cg_stiff << " " << cg_soft;
+  EXPECT_GT(cg_soft, cg_stiff * (1.0 + 1e-6));
+}
+
 TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
 {
   cube_crystal(2, 0.98);
@@ -266,4 +300,5 @@ std::string style_name(const ::testing::TestParamInfo<const char *> &info)
 }    // namespace
 
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedron, ::testing::ValuesIn(STYLES), style_name);
+INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronCG, ::testing::Values("polyhedron/cg"), style_name);
 INSTANTIATE_TEST_SUITE_P(Styles, MinPolyhedronNewton, ::testing::Values(STYLES[0], STYLES[1], STYLES[2], STYLES[3], STYLES[4], STYLES[5], STYLES[6]), style_name);
