@@ -238,11 +238,11 @@ bool MinPolyhedronCG::next_direction()
   sums.reduce(world, total);
   const double ff = total[0], ff_old = total[1], old_old = total[2], fh = total[3];
   if (ff == 0.0) return false;
-  const double beta = old_old > 0.0 ? (ff - ff_old) / old_old : 0.0;
+  double beta = old_old > 0.0 ? (ff - ff_old) / old_old : 0.0;
   along = ff + beta * fh;
-  if (!(along > 0.0)) {
-    steepest_descent();
-    return true;
+  if (!(along > 0.0)) {    // not downhill: restart along the force
+    beta = 0.0;
+    along = ff;
   }
   for (int i = 0; i < atom->nlocal; i++) {
     const double d = pair->diameter(i);

@@ -44,19 +44,17 @@ for n in 3 4; do
   same "relaxed state, forces and torques, 1 and $n ranks" dump.relax1 "dump.relax$n"
   same "energy and pressure, 1 and $n ranks" energy.relax1 "energy.relax$n"
 done
-for n in 1 3; do
-  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.fire$n" -screen none -var potentials "$potentials" \
-    -var start start.dense -var out "fire$n" -var style polyhedron/fire -var steps 2000 -var evals 2000
-  grep '^ENERGY' "log.fire$n" > "energy.fire$n"
-done
-same "2000 polyhedron/fire iterations: state, forces and torques, 1 and 3 ranks" dump.fire1 dump.fire3
-same "2000 polyhedron/fire iterations: energy and pressure, 1 and 3 ranks" energy.fire1 energy.fire3
-for n in 1 3; do
-  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.cg$n" -screen none -var potentials "$potentials" \
-    -var start start.dense -var out "cg$n" -var style polyhedron/cg -var steps 300 -var evals 3000
-  grep '^ENERGY' "log.cg$n" > "energy.cg$n"
-done
-same "300 polyhedron/cg iterations: state, forces and torques, 1 and 3 ranks" dump.cg1 dump.cg3
-same "300 polyhedron/cg iterations: energy and pressure, 1 and 3 ranks" energy.cg1 energy.cg3
+iterations_on_1_and_3_ranks() {    # style iterations evaluations
+  local tag=${1#polyhedron/}
+  for n in 1 3; do
+    mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.$tag$n" -screen none -var potentials "$potentials" \
+      -var start start.dense -var out "$tag$n" -var style "$1" -var steps "$2" -var evals "$3"
+    grep '^ENERGY' "log.$tag$n" > "energy.$tag$n"
+  done
+  same "$2 $1 iterations: state, forces and torques, 1 and 3 ranks" "dump.${tag}1" "dump.${tag}3"
+  same "$2 $1 iterations: energy and pressure, 1 and 3 ranks" "energy.${tag}1" "energy.${tag}3"
+}
+iterations_on_1_and_3_ranks polyhedron/fire 2000 2000
+iterations_on_1_and_3_ranks polyhedron/cg 300 3000
 if cmp -s jam_no1.csv jam_no2.csv; then echo "plain sums: the same CSV on 1 and 2 ranks this time"; else echo "plain sums: the CSVs of 1 and 2 ranks differ, as they may"; fi
 exit $fail
