@@ -4,6 +4,7 @@
 # kept (on a shared machine the minimum is what the load leaves alone). Prints a markdown table.
 #   bench/kernel_ab.sh [REV]      REPS=15, MIN_TIME=0.1 (seconds per repetition) by default
 #   DIFF=1 bench/kernel_ab.sh REV  instead: how far the two kernels' answers are apart (ab_diff.cpp)
+#   CURRENT_FLAGS="-fno-math-errno" bench/kernel_ab.sh HEAD   compiler flags for the working tree's kernel only
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 rev=${1:-HEAD}
@@ -15,13 +16,13 @@ for f in polyhedron_overlap.h polyhedron_overlap.cpp polyhedron_shape.h polyhedr
   git -C "$repo" show "$rev:src/POLYHEDRON/$f" > "$work/baseline/$f"
 done
 flags=(-O3 -DNDEBUG -std=c++17 -I/usr/include/eigen3 -I"$repo/bench/kernel_ab")
-build_kernel() {    # namespace source-dir
+build_kernel() {    # namespace source-dir [extra flags]
   for f in polyhedron_overlap polyhedron_shape; do
-    g++ "${flags[@]}" -DPolyGeom=PolyGeom_$1 -I"$2" -c "$2/$f.cpp" -o "$work/$1_$f.o"
+    g++ "${flags[@]}" ${3:-} -DPolyGeom=PolyGeom_$1 -I"$2" -c "$2/$f.cpp" -o "$work/$1_$f.o"
   done
   g++ "${flags[@]}" -DPolyGeom=PolyGeom_$1 -DKERNEL_NS=$1 -I"$2" -c "$repo/bench/kernel_ab/adapter.cpp" -o "$work/$1_adapter.o"
 }
-build_kernel current "$repo/src/POLYHEDRON"
+build_kernel current "$repo/src/POLYHEDRON" "${CURRENT_FLAGS:-}"
 build_kernel baseline "$work/baseline"
 if [ -n "${DIFF:-}" ]; then    # the two kernels' answers compared instead of their times
   g++ "${flags[@]}" -DSHAPE_LIBRARY="\"$repo/potentials/platonic.poly\"" -c "$repo/bench/kernel_ab/ab_diff.cpp" -o "$work/ab_diff.o"

@@ -4,6 +4,9 @@
 // the same order, restated here so that the kernel itself stays untouched), then each group timed
 // through the kernel (V, grad V, torques; the fastest of 7 rounds of at least 50 ms).
 // Run: build/bench/kernel_exits potentials/platonic.poly tetrahedron examples/jam/data.jam_tetra [skin]
+// With `random` for the data file: 20000 random separated poses drawn as bench_overlap's separated
+// regime draws them (B's centre in a uniformly random direction at a uniformly random distance below
+// the summed circumradii, random orientations, V = 0).
 #include "packing_pairs.h"
 #include "polyhedron_overlap.h"
 
@@ -12,6 +15,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <random>
+#include <string>
 #include <vector>
 
 using namespace PolyGeom;
@@ -77,6 +82,28 @@ double nanoseconds_per_call(const ConvexShape &s, const std::vector<std::pair<Po
   return 1e9 * best;
 }
 
+Eigen::Quaterniond random_rotation(std::mt19937_64 &rng)
+{
+  std::normal_distribution<double> normal;
+  return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+}
+
+// separated pairs of the shape, B's centre at a random distance below the summed circumradii
+std::vector<std::pair<Pose, Pose>> random_separated_poses(const ConvexShape &s, int count, OverlapCalculator &calc)
+{
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  std::vector<std::pair<Pose, Pose>> list;
+  while ((int) list.size() < count) {
+    const Vec3 dir(uni(rng), uni(rng), uni(rng));
+    if (dir.norm() > 1.0 || dir.norm() < 1e-3) continue;
+    const double distance = s.circumradius * (uni(rng) + 1.0);
+    const Pose a{Vec3::Zero(), random_rotation(rng)}, b{distance * dir.normalized(), random_rotation(rng)};
+    if (calc.volume(s, a, s, b) == 0.0) list.push_back({a, b});
+  }
+  return list;
+}
+
 }    // namespace
 
 int main(int argc, char **argv)
@@ -96,10 +123,13 @@ int main(int argc, char **argv)
   const double skin = argc > 4 ? std::atof(argv[4]) : 0.3;
   std::vector<std::pair<Pose, Pose>> groups[EXITS];
   OverlapCalculator calc;
-  for (const auto &p : PackingBench::packing_pairs(argv[3], 2.0 * s.circumradius + skin)) {
-    const Pose a{p.xa, p.qa}, b{p.xb, p.qb};
-    groups[exit_of(s, a, b, calc)].push_back({a, b});
-  }
+  std::vector<std::pair<Pose, Pose>> pairs_in;
+  if (std::string(argv[3]) == "random")
+    pairs_in = random_separated_poses(s, 20000, calc);
+  else
+    for (const auto &p : PackingBench::packing_pairs(argv[3], 2.0 * s.circumradius + skin))
+      pairs_in.push_back({{p.xa, p.qa}, {p.xb, p.qb}});
+  for (const auto &p : pairs_in) groups[exit_of(s, p.first, p.second, calc)].push_back(p);
   std::size_t pairs = 0;
   double ns[EXITS], total = 0.0;
   for (int e = 0; e < EXITS; ++e) {
