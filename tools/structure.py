@@ -6,7 +6,8 @@ parameter S with its director.
 usage: tools/structure.py DUMP SHAPES.poly SHAPE [--axes faces|vertices] [--bins N] [--out PREFIX]
   DUMP    dump custom with columns id type x y z and the quaternion w i j k, named quatw quati quatj
           quatk (as the examples write them, for OVITO) or c_q[1..4] (compute property/atom q)
-          (the last snapshot is used); one shape for all particles
+          (the last snapshot is used), or a write_data file of atom style polyhedron (orthogonal
+          box); one shape for all particles
   --axes  direction vectors for S: face normals (cubes) or vertex directions (octahedra)
 Writes PREFIX_rdf.csv (r/R_min, g, F, and the longitudinal and transverse correlations along the
 director, Fig. 10) and prints S and the director. Needs Debian's numpy.
@@ -45,8 +46,37 @@ def face_normals(vertices, faces):
     return np.array(normals)
 
 
+def read_data_file(lines, path):
+    """Positions, unit quaternions and box lengths from a write_data file of atom style polyhedron
+    (Atoms lines: id type x y z qw qi qj qk [ix iy iz])."""
+    box = {}
+    for line in lines:
+        w = line.split()
+        if len(w) == 4 and w[2][1:] == "lo" and w[3][1:] == "hi" and w[2][0] in "xyz":
+            box[w[2][0]] = float(w[1]) - float(w[0])
+        if w[-3:] == ["xy", "xz", "yz"]:
+            sys.exit(f"{path}: a triclinic box is not supported")
+    header = next((i for i, line in enumerate(lines) if line.split()[:1] == ["Atoms"]), None)
+    if header is None or "polyhedron" not in lines[header]:
+        sys.exit(f"{path}: no 'Atoms # polyhedron' section")
+    rows = []
+    for line in lines[header + 1:]:
+        w = line.split()
+        if not w:
+            if rows:
+                break
+            continue
+        rows.append([float(v) for v in w[:1] + w[2:9]])
+    data = np.array(rows)
+    data = data[np.argsort(data[:, 0])][:, 1:]    # in id order, as a dump is read
+    q = data[:, 3:7]
+    return data[:, :3], q / np.linalg.norm(q, axis=1)[:, None], np.array([box[d] for d in "xyz"])
+
+
 def read_last_snapshot(path):
     lines = open(path).read().split("\n")
+    if not any(line.startswith("ITEM: TIMESTEP") for line in lines[:2]):
+        return read_data_file(lines, path)
     starts = [i for i, line in enumerate(lines) if line.startswith("ITEM: TIMESTEP")]
     block = lines[starts[-1]:]
     n = int(block[3])
@@ -54,6 +84,8 @@ def read_last_snapshot(path):
     columns = block[8].split()[2:]
     data = np.array([[float(x) for x in line.split()] for line in block[9:9 + n]])
     col = {c: i for i, c in enumerate(columns)}
+    if "id" in col:    # S takes its reference axes from the first particle: the same one in every file
+        data = data[np.argsort(data[:, col["id"]])]
     x = data[:, [col["x"], col["y"], col["z"]]]
     names = ["quatw", "quati", "quatj", "quatk"] if "quatw" in col else ["c_q[1]", "c_q[2]", "c_q[3]", "c_q[4]"]
     missing = [n for n in names if n not in col]

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """The paper's engine against polyhedron/newton on the same starts: one folder per engine, each with
 seedK/jam_*.json (in.jam_scale runs). Prints per-start phi_J, beta, Z_J, the residuals the expansion
-states were left at, and over the starts the mean with its 95% interval and the paired change.
+states were left at, and over the starts the mean with its 95% interval and the paired change, of
+phi_J and of Z_J. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
+of the final state, from its data.jam_* file, and beta; without the data file by beta alone, ordered
+below 3); the means and pairs are over the disordered starts.
   bench/paper_engine/compare.py cg=DIR newton_de=DIR newton=DIR"""
 import csv
 import glob
@@ -10,6 +13,26 @@ import os
 import sys
 
 from scipy import stats
+
+REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import structure    # noqa: E402
+import study_report    # noqa: E402
+
+SHAPE_OF_PREFIX = {"tetra": "tetrahedron"}
+
+
+def nematic_order(data_file, shape):
+    vertices, faces = structure.read_shape(os.path.join(REPO, "potentials", "platonic.poly"), shape)
+    _, q, _ = structure.read_last_snapshot(data_file)
+    axes = structure.unique_directions(structure.face_normals(vertices, faces))
+    return structure.nematic_order(structure.rotation_matrices(q), axes)[0]
+
+
+def phase(beta, s):
+    if s is None:
+        return "unfitted" if beta is None else ("ordered" if beta < study_report.ORDERED_BETA else "disordered")
+    return study_report.phase({"jam": {"beta": {"value": beta}}, "structure": {"S": s}})
 
 
 def runs(folder):
@@ -22,10 +45,19 @@ def runs(folder):
         rows = list(csv.DictReader(open(path[:-5] + ".csv")))
         expand = [r for r in rows if r["stage"] == "expand" and float(r["energy"]) >= 1e-11]
         residuals = [float(r["residual"]) for r in expand[1:]]
+        name = os.path.basename(path)[4:-5]    # jam_PREFIX_N.json
+        prefix = name.rsplit("_", 1)[0]
+        data_file = os.path.join(os.path.dirname(path), f"data.jam_{name}")
+        s = nematic_order(data_file, SHAPE_OF_PREFIX.get(prefix, prefix)) if os.path.exists(data_file) else None
         found[seed] = {"phi_J": d["phi_J"]["value"], "beta": d["beta"]["value"], "Z_J": d["Z_J"]["value"],
+                       "S": s, "phase": phase(d["beta"]["value"], s),
                        "iterations": sum(int(r["iterations"]) for r in rows),
                        "residuals": (min(residuals), max(residuals)) if residuals else (None, None)}
     return found
+
+
+def ordered(run):
+    return run["phase"] != "disordered"
 
 
 def interval(values):
@@ -48,23 +80,28 @@ def main():
         for n in engines:
             r = data[n].get(s)
             cells += ["", "", "", ""] if r is None else [
-                f"{r['phi_J']:.4f}", f"{r['beta']:.2f}", f"{r['Z_J']:.2f}",
+                f"{r['phi_J']:.4f}" + (f" ({r['phase']})" if ordered(r) else ""), f"{r['beta']:.2f}", f"{r['Z_J']:.2f}",
                 f"{r['residuals'][0]:.1e}-{r['residuals'][1]:.1e}" if r["residuals"][0] is not None else ""]
         print(f"| {s} | " + " | ".join(cells) + " |")
     for n in engines:
+        kept = [r for r in data[n].values() if not ordered(r)]
+        labelled = sum(r["S"] is not None for r in data[n].values())
+        print(f"{n}: {len(data[n]) - len(kept)} of {len(data[n])} starts not disordered ({labelled} labelled with S)")
         for key in ("phi_J", "beta", "Z_J"):
-            values = [r[key] for r in data[n].values() if r[key] is not None]
+            values = [r[key] for r in kept if r[key] is not None]
             mean, half = interval(values)
             print(f"{n}: {key} = {mean:.4f} +- {half:.4f} ({len(values)} starts)")
     names = list(engines)
     for other in names[1:]:
-        common = [s for s in seeds if s in data[names[0]] and s in data[other]]
+        common = [s for s in seeds if s in data[names[0]] and s in data[other]
+                  and not ordered(data[names[0]][s]) and not ordered(data[other][s])]
         if len(common) < 2:
             continue
-        diff = [data[names[0]][s]["phi_J"] - data[other][s]["phi_J"] for s in common]
-        mean, half = interval(diff)
-        p = stats.ttest_rel([data[names[0]][s]["phi_J"] for s in common], [data[other][s]["phi_J"] for s in common]).pvalue
-        print(f"phi_J({names[0]}) - phi_J({other}) = {mean:+.4f} +- {half:.4f} over {len(common)} paired starts, p = {p:.2g}")
+        for key in ("phi_J", "Z_J"):
+            first, second = [data[names[0]][s][key] for s in common], [data[other][s][key] for s in common]
+            mean, half = interval([f - o for f, o in zip(first, second)])
+            p = stats.ttest_rel(first, second).pvalue
+            print(f"{key}({names[0]}) - {key}({other}) = {mean:+.4f} +- {half:.4f} over {len(common)} paired starts, p = {p:.2g}")
 
 
 main()

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks of tools/structure.py on packings with known answers: an aligned simple-cubic crystal of
 cubes (S = 1, face-face anti-alignment F = -1 at the nearest-neighbour distance, first g(r) peak
-at R_min, longitudinal and transverse correlations only at lattice distances) and uniformly random orientations (S small). usage: test_structure.py REPO_ROOT"""
+at R_min, longitudinal and transverse correlations only at lattice distances) and uniformly random orientations (S small);
+the same packing read from a write_data file gives what its dump gives. usage: test_structure.py REPO_ROOT"""
 import os
 import subprocess
 import sys
@@ -29,6 +30,19 @@ def write_dump(path, x, q, side):
         f.write("ITEM: ATOMS id type x y z quatw quati quatj quatk v_one\n")    # as the examples write it
         for i, (p, r) in enumerate(zip(x, q)):
             f.write(f"{i + 1} 1 {p[0]} {p[1]} {p[2]} {r[0]} {r[1]} {r[2]} {r[3]} 1\n")
+
+
+def write_data(path, x, q, side):
+    """As write_data writes atom style polyhedron: atoms out of id order (S takes the first by id as
+    its reference), image flags, a box not at 0."""
+    with open(path, "w") as f:
+        f.write(f"LAMMPS data file via write_data\n\n{len(x)} atoms\n1 atom types\n\n")
+        for d in "xyz":
+            f.write(f"-1.5 {side - 1.5} {d}lo {d}hi\n")
+        f.write("\nMasses\n\n1 1\n\nPair Coeffs # polyhedron/overlap\n\n1 1\n\nAtoms # polyhedron\n\n")
+        for i in reversed(range(len(x))):
+            f.write(f"{i + 1} 1 {x[i][0] - 1.5} {x[i][1] - 1.5} {x[i][2] - 1.5} {q[i][0]} {q[i][1]} {q[i][2]} {q[i][3]} 0 1 -1\n")
+        f.write("\nVelocities\n\n" + "".join(f"{i + 1} 0 0 0\n" for i in range(len(x))))
 
 
 def run(dump, *extra):
@@ -76,6 +90,11 @@ with tempfile.TemporaryDirectory() as work:
     # (the paper's orientationally disordered octahedra: ~0.6), far from the aligned 1
     check("random orientations: S well below 1", s < 0.65, f"S = {s:.4f}")
     check("random orientations: F above -1", np.nanmin(rows["F"]) > -0.999, f"min F = {np.nanmin(rows['F']):.4f}")
+    data = os.path.join(work, "random.data")
+    write_data(data, grid, q, 6 * 1.02)
+    s_data, rows_data = run(data)
+    same = all(np.allclose(rows[c], rows_data[c], rtol=1e-12, atol=1e-12, equal_nan=True) for c in rows.dtype.names)
+    check("a write_data file gives the dump's S and table", abs(s_data - s) < 1e-6 and same, f"S {s_data:.15f} against {s:.15f}")
 
-print(f"{7 - len(failures)} passed, {len(failures)} failed")
+print(f"{8 - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
