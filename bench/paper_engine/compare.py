@@ -2,13 +2,15 @@
 """The paper's engine against polyhedron/newton on the same starts: one folder per engine, each with
 seedK/jam_*.json (in.jam_scale runs). Prints per-start phi_J, beta, Z_J, the residuals the expansion
 states were left at, and over the starts the mean with its 95% interval and the paired change, of
-phi_J and of Z_J. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
+phi_J and of Z_J; then the mean contact number of the expansion states above the energy floor in
+quarter-decade bins of contact depth, which compares the engines' states without a fit. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
 of the final state, from its data.jam_* file, and beta; without the data file by beta alone, ordered
 below 3); the means and pairs are over the disordered starts.
   bench/paper_engine/compare.py cg=DIR newton_de=DIR newton=DIR"""
 import csv
 import glob
 import json
+import math
 import os
 import sys
 
@@ -51,6 +53,7 @@ def runs(folder):
         s = nematic_order(data_file, SHAPE_OF_PREFIX.get(prefix, prefix)) if os.path.exists(data_file) else None
         found[seed] = {"phi_J": d["phi_J"]["value"], "beta": d["beta"]["value"], "Z_J": d["Z_J"]["value"],
                        "S": s, "phase": phase(d["beta"]["value"], s),
+                       "depth_Z": [(float(r["depth"]), float(r["Z"])) for r in expand],
                        "iterations": sum(int(r["iterations"]) for r in rows),
                        "residuals": (min(residuals), max(residuals)) if residuals else (None, None)}
     return found
@@ -102,6 +105,22 @@ def main():
             mean, half = interval([f - o for f, o in zip(first, second)])
             p = stats.ttest_rel(first, second).pvalue
             print(f"{key}({names[0]}) - {key}({other}) = {mean:+.4f} +- {half:.4f} over {len(common)} paired starts, p = {p:.2g}")
+    print_z_by_depth(data)
+
+
+def print_z_by_depth(data):
+    bins = {}
+    for n, found in data.items():
+        for r in found.values():
+            if ordered(r):
+                continue
+            for depth, z in r["depth_Z"]:
+                bins.setdefault(math.floor(4 * math.log10(depth)), {}).setdefault(n, []).append(z)
+    print("| contact depth | " + " | ".join(f"{n}: mean Z (states)" for n in data) + " |")
+    print("|---|" + "---|" * len(data))
+    for b in sorted(bins):
+        cells = [f"{sum(v) / len(v):.2f} ({len(v)})" if (v := bins[b].get(n)) else "" for n in data]
+        print(f"| {10 ** (b / 4):.4f}-{10 ** ((b + 1) / 4):.4f} | " + " | ".join(cells) + " |")
 
 
 main()
