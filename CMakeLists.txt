@@ -56,6 +56,11 @@ set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 include(cmake/InstalledPackages.cmake)
 list_polyhedron_as_installed(${CMAKE_CURRENT_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
 
+# the fits of a fix jam CSV file whose run has no restart file left (tools/jam_refit.cpp)
+add_executable(jam_refit tools/jam_refit.cpp)
+target_link_libraries(jam_refit PRIVATE polyhedron_kernel)
+set_target_properties(jam_refit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 if(POLYHEDRON_TESTS)
   enable_testing()
   add_subdirectory(tests)

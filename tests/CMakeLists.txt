@@ -58,6 +58,10 @@ add_test(NAME ReproducibleSums.BitwiseOnAnyRankCount
 add_test(NAME StructureTool.KnownPackings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_structure.py ${CMAKE_SOURCE_DIR})
 
+# jam_refit reproduces fix jam's fits from the CSV files of the examples.
+add_test(NAME JamRefit.ReproducesTheFitsFixJamWrote
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_jam_refit.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:jam_refit>)
+
 # The ensemble study driver in quick mode: run, kill -9 and resume, report (doc/study).
 add_test(NAME StudyDriver.QuickModeEndToEnd
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_study.py ${CMAKE_SOURCE_DIR})

@@ -287,23 +287,11 @@ void FixJam::write_results() const
                    logged(f.modulus, f.g_exponent, f.g_exponent_ci95, "{:.3f} +- {:.3f}"));
   std::ofstream out(file + ".json");
   if (!out) error->one(FLERR, "Fix jam: cannot write {}.json", file);
-  auto fitted = [](const PolyGeom::LineFit &l, double value, double ci) {
-    if (!l.valid()) return fmt::format("{{\"value\": null, \"ci95\": null, \"points\": {}}}", l.points);
-    return fmt::format("{{\"value\": {:.17g}, \"ci95\": {:.17g}, \"points\": {}}}", value, ci, l.points);
-  };
   out << "{\n";
   out << fmt::format("  \"N\": {},\n", atom->natoms);
   out << fmt::format("  \"consolidated\": {},\n", protocol.consolidated() ? "true" : "false");
   out << fmt::format("  \"finished\": {},\n", finished ? "true" : "false");
-  out << fmt::format("  \"phi_J\": {},\n", fitted(f.threshold, f.phi_j, f.phi_j_ci95));
-  out << fmt::format("  \"phi_J_bounded\": {},\n", f.bounded ? "true" : "false");
-  out << fmt::format("  \"phi_J_window_spread\": {:.17g},\n", f.window_spread);
-  out << fmt::format("  \"fit_phi_range\": [{:.17g}, {:.17g}],\n", f.phi_low, f.phi_high);
-  out << fmt::format("  \"beta\": {},\n", fitted(f.energy, f.beta, f.beta_ci95));
-  out << fmt::format("  \"Z_J\": {},\n", fitted(f.contacts, f.z_j, f.z_j_ci95));
-  out << fmt::format("  \"Z_J_no_rattlers\": {},\n", fitted(fb.contacts, fb.z_j, fb.z_j_ci95));
-  out << fmt::format("  \"p_exponent\": {},\n", fitted(f.pressure, f.p_exponent, f.p_exponent_ci95));
-  out << fmt::format("  \"G_exponent\": {},\n", fitted(f.modulus, f.g_exponent, f.g_exponent_ci95));
+  out << PolyGeom::jamming_fit_json(f, fb);
   out << fmt::format("  \"states_out_of_equilibrium\": {},\n", excluded);
   out << fmt::format("  \"parameters\": {{\"target\": {}, \"strain\": {}, \"gamma\": {}, \"m\": {}, "
                      "\"floor\": {}, \"etol_consolidate\": {}, \"etol_expand\": {}, \"ftol\": {}, "
@@ -328,11 +316,14 @@ double FixJam::relative_ftol() const
 /* ----------------------------------------------------------------------
    judged by the residual whatever stopped the minimizer: a relaxation
    that ended on D_E, a cap or a failed line search may still be (or not
-   be) in equilibrium
+   be) in equilibrium. A relaxation halted below the floor was cut off
+   there, at the expansion's end, and is not, whatever its residual (which
+   ftol 1e10, the paper's D_E alone, would otherwise let through).
 ------------------------------------------------------------------------- */
 
 bool FixJam::in_equilibrium(const JamRecord &r) const
 {
+  if (r.stop == Min::TIMEOUT && r.energy < protocol.parameters().floor) return false;
   return r.stop == Min::ZEROFORCE || r.residual < MAX(relative_ftol(), r.residual_floor);
 }
 

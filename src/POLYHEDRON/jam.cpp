@@ -69,11 +69,11 @@ void Jam::command(int narg, char **arg)
   relative_ftol = dynamic_cast<MinPolyhedron *>(update->minimize) != nullptr;
   if (fix->ftol > 0.0 && !relative_ftol)
     error->all(FLERR, "jam: fix {} ftol is a residual relative to the mean contact force, which only "
-               "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
+               "the POLYHEDRON min styles (polyhedron/newton, fire, cg) test (min_style is {})", fix->id,
                update->minimize_style);
   if (fix->modulus && !relative_ftol)
     error->all(FLERR, "jam: fix {} modulus yes relaxes the sheared states to the relative residual, which only "
-               "min_style polyhedron/newton and polyhedron/fire test (min_style is {})", fix->id,
+               "the POLYHEDRON min styles (polyhedron/newton, fire, cg) test (min_style is {})", fix->id,
                update->minimize_style);
 
   prefix = std::string("jam_") + fix->id + "_";

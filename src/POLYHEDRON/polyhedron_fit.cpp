@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace PolyGeom {
@@ -232,6 +233,42 @@ JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double>
                               [](const LineFit &l) { return l.intercept; });
   }
   return fit;
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace {
+
+  std::string shortest_exact(double v)
+  {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+  }
+
+  std::string fitted(const LineFit &l, double value, double ci)
+  {
+    if (!l.valid()) return "{\"value\": null, \"ci95\": null, \"points\": " + std::to_string(l.points) + "}";
+    return "{\"value\": " + shortest_exact(value) + ", \"ci95\": " + shortest_exact(ci) +
+           ", \"points\": " + std::to_string(l.points) + "}";
+  }
+
+}    // namespace
+
+std::string jamming_fit_json(const JammingFit &f, const JammingFit &backbone)
+{
+  std::string out;
+  auto line = [&](const char *key, const std::string &value) { out += "  \"" + std::string(key) + "\": " + value + ",\n"; };
+  line("phi_J", fitted(f.threshold, f.phi_j, f.phi_j_ci95));
+  line("phi_J_bounded", f.bounded ? "true" : "false");
+  line("phi_J_window_spread", shortest_exact(f.window_spread));
+  line("fit_phi_range", "[" + shortest_exact(f.phi_low) + ", " + shortest_exact(f.phi_high) + "]");
+  line("beta", fitted(f.energy, f.beta, f.beta_ci95));
+  line("Z_J", fitted(f.contacts, f.z_j, f.z_j_ci95));
+  line("Z_J_no_rattlers", fitted(backbone.contacts, backbone.z_j, backbone.z_j_ci95));
+  line("p_exponent", fitted(f.pressure, f.p_exponent, f.p_exponent_ci95));
+  line("G_exponent", fitted(f.modulus, f.g_exponent, f.g_exponent_ci95));
+  return out;
 }
 
 }    // namespace PolyGeom

@@ -25,6 +25,7 @@
 #ifndef POLYHEDRON_FIT_H
 #define POLYHEDRON_FIT_H
 
+#include <string>
 #include <vector>
 
 namespace PolyGeom {
@@ -62,6 +63,11 @@ struct JammingFit {
 JammingFit fit_jamming(const std::vector<double> &phi, const std::vector<double> &energy,
                        const std::vector<double> &depth, const std::vector<double> &z,
                        const std::vector<double> &pressure = {}, const std::vector<double> &modulus = {});
+
+// The fits as lines of a JSON object (two-space indent, each ending ",\n"): phi_J, phi_J_bounded,
+// phi_J_window_spread, fit_phi_range, beta, Z_J, Z_J_no_rattlers (from `backbone`), p_exponent and
+// G_exponent; a line through fewer than 3 states is {"value": null, "ci95": null, "points": n}.
+std::string jamming_fit_json(const JammingFit &fit, const JammingFit &backbone);
 
 }    // namespace PolyGeom
 

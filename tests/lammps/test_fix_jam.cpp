@@ -244,6 +244,32 @@ TEST_F(FixJamTest, ExpansionStatesThatCannotBeRelaxedEndTheExpansion)
   EXPECT_THAT(file_text("wall.json"), HasSubstr("\"unrelaxed\": 2"));
 }
 
+TEST_F(FixJamTest, TheStateHaltedBelowTheFloorIsNeverFittedEvenWithTheEnergyCriterionAlone)
+{
+  // ftol 1e10 leaves the paper's D_E alone to judge relaxations; the last state's relaxation is
+  // cut off once the energy falls below the floor, so its residual is whatever the halt left
+  random_cubes(8);
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 floor 1e-10 ftol 1e10 file halted");
+  command("jam protocol");
+  const auto &history = jam_fix()->history;
+  ASSERT_EQ(jam_fix()->protocol.stage(), JamStage::DONE);
+  const auto &last = history.back();
+  ASSERT_EQ(last.stage, (int) JamStage::EXPAND);
+  ASSERT_LT(last.energy, 1e-10);
+  EXPECT_STREQ(last.stop_name(), "halt");
+  EXPECT_LT(last.residual, 1e10);    // what let it through before
+  EXPECT_FALSE(jam_fix()->in_equilibrium(last));
+  const auto fit = jam_fix()->fit();
+  ASSERT_TRUE(fit.threshold.valid());
+  EXPECT_GT(fit.phi_low, last.phi);    // the window ends above it
+  for (const auto &r : history)
+    if (r.stage == (int) JamStage::EXPAND && !r.undone && &r != &last) {
+      EXPECT_TRUE(jam_fix()->in_equilibrium(r)) << "step " << r.step;
+    }
+  const std::string csv = file_text("halted.csv");
+  EXPECT_THAT(csv.substr(csv.rfind('\n', csv.size() - 2) + 1), HasSubstr(",halt,0,"));
+}
+
 TEST_F(FixJamTest, AFitWithTooFewStatesIsUndefinedNotZero)
 {
   // the paper's protocol (backoff 0) on the aligned crystal with a large expansion strain leaves
