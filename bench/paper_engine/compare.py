@@ -3,7 +3,9 @@
 seedK/jam_*.json (in.jam_scale runs). Prints per-start phi_J, beta, Z_J, the residuals the expansion
 states were left at, and over the starts the mean with its 95% interval and the paired change, of
 phi_J and of Z_J; then the mean contact number of the expansion states above the energy floor in
-quarter-decade bins of contact depth, which compares the engines' states without a fit. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
+quarter-decade bins of contact depth, which compares the engines' states without a fit, and Z_J
+refitted (Z = Z_J + a (phi - phi_J)^1/2 with fix jam's phi_J, least squares, as fix jam fits it) over
+fix jam's window without its state nearest jamming. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
 of the final state, from its data.jam_* file, and beta; without the data file by beta alone, ordered
 below 3); the means and pairs are over the disordered starts.
   bench/paper_engine/compare.py cg=DIR newton_de=DIR newton=DIR"""
@@ -14,6 +16,7 @@ import math
 import os
 import sys
 
+import numpy as np
 from scipy import stats
 
 REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
@@ -51,12 +54,25 @@ def runs(folder):
         prefix = name.rsplit("_", 1)[0]
         data_file = os.path.join(os.path.dirname(path), f"data.jam_{name}")
         s = nematic_order(data_file, SHAPE_OF_PREFIX.get(prefix, prefix)) if os.path.exists(data_file) else None
+        window = [r for r in rows if r["stage"] == "expand" and d["fit_phi_range"]
+                  and d["fit_phi_range"][0] <= float(r["phi"]) <= d["fit_phi_range"][1]]
         found[seed] = {"phi_J": d["phi_J"]["value"], "beta": d["beta"]["value"], "Z_J": d["Z_J"]["value"],
+                       "Z_J_without_nearest": z_j_without_nearest(window, d["phi_J"]["value"]),
                        "S": s, "phase": phase(d["beta"]["value"], s),
                        "depth_Z": [(float(r["depth"]), float(r["Z"])) for r in expand],
                        "iterations": sum(int(r["iterations"]) for r in rows),
                        "residuals": (min(residuals), max(residuals)) if residuals else (None, None)}
     return found
+
+
+def z_j_without_nearest(window, phi_j):
+    """The intercept of Z against (phi - phi_J)^1/2 over the window less its lowest phi."""
+    kept = sorted(window, key=lambda r: float(r["phi"]))[1:]
+    if len(kept) < 3:
+        return None
+    x = np.sqrt([float(r["phi"]) - phi_j for r in kept])
+    z = np.array([float(r["Z"]) for r in kept])
+    return float(np.linalg.lstsq(np.vstack([np.ones_like(x), x]).T, z, rcond=None)[0][0])
 
 
 def ordered(run):
@@ -90,7 +106,7 @@ def main():
         kept = [r for r in data[n].values() if not ordered(r)]
         labelled = sum(r["S"] is not None for r in data[n].values())
         print(f"{n}: {len(data[n]) - len(kept)} of {len(data[n])} starts not disordered ({labelled} labelled with S)")
-        for key in ("phi_J", "beta", "Z_J"):
+        for key in ("phi_J", "beta", "Z_J", "Z_J_without_nearest"):
             values = [r[key] for r in kept if r[key] is not None]
             mean, half = interval(values)
             print(f"{n}: {key} = {mean:.4f} +- {half:.4f} ({len(values)} starts)")
@@ -100,7 +116,9 @@ def main():
                   and not ordered(data[names[0]][s]) and not ordered(data[other][s])]
         if len(common) < 2:
             continue
-        for key in ("phi_J", "Z_J"):
+        for key in ("phi_J", "Z_J", "Z_J_without_nearest"):
+            if any(data[n][s][key] is None for n in (names[0], other) for s in common):
+                continue
             first, second = [data[names[0]][s][key] for s in common], [data[other][s][key] for s in common]
             mean, half = interval([f - o for f, o in zip(first, second)])
             p = stats.ttest_rel(first, second).pvalue
