@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Refit fix jam's JSON files in place from their CSV files with build/jam_refit (tools/jam_refit.cpp),
 for runs whose restart files are gone: the fit entries are replaced, everything else is kept, and a
-"refit" entry says by what and why. A file whose fits do not change is left alone.
+"refit" entry says by what and why. A file whose fits do not change is left alone. In the CSV file a
+state halted below the floor that an older fix jam marked in equilibrium gets the 0 fix jam writes
+now, so that the tools reading the column (tools/study_report.py) see what was fitted.
 usage: tools/refit_runs.py [--jam-refit BUILD/jam_refit] --why TEXT JSON...   (needs Debian's python3)"""
 import argparse
 import json
@@ -10,6 +12,22 @@ import subprocess
 
 FIT_KEYS = ["phi_J", "phi_J_bounded", "phi_J_window_spread", "fit_phi_range", "beta", "Z_J", "Z_J_no_rattlers",
             "p_exponent", "G_exponent", "states_out_of_equilibrium"]
+
+
+def mark_halted_states(csv_path, floor):
+    lines = open(csv_path).read().split("\n")
+    header = lines[0].split(",")
+    stop, energy, equilibrium = header.index("stop"), header.index("energy"), header.index("equilibrium")
+    marked = 0
+    for k, line in enumerate(lines[1:], 1):
+        fields = line.split(",")
+        if len(fields) == len(header) and fields[stop] == "halt" and float(fields[energy]) < floor and fields[equilibrium] == "1":
+            fields[equilibrium] = "0"
+            lines[k] = ",".join(fields)
+            marked += 1
+    if marked:
+        open(csv_path, "w").write("\n".join(lines))
+    return marked
 
 
 def main():
@@ -24,6 +42,9 @@ def main():
         out = subprocess.run([a.jam_refit, path[:-5] + ".csv", repr(record["parameters"]["floor"])],
                              capture_output=True, text=True, check=True).stdout
         fits = json.loads(out)
+        marked = mark_halted_states(path[:-5] + ".csv", record["parameters"]["floor"])
+        if marked:
+            print(f"{path[:-5]}.csv: {marked} state halted below the floor marked out of equilibrium")
         changed = {k: (record[k], fits[k]) for k in FIT_KEYS if record.get(k) != fits[k]}
         if not changed:
             print(f"{path}: unchanged")

@@ -98,6 +98,22 @@ def expansion_windows(record):
     return {"all": states, "near": near, "far": [s for s in states if s[2] > WINDOW * d0]}
 
 
+def window_phi_js(record):
+    """phi_J refitted from the start's CSV as the intercept of phi against depth over the windows of
+    expansion_windows (the near one is fix jam's, whose phi_J it reproduces unless fix jam bounded
+    it); None for a window of fewer than 3 states."""
+    windows = expansion_windows(record)
+    if windows is None:
+        return None
+
+    def intercept(window):
+        if len(window) < 3:
+            return None
+        phi, depth = np.array([s[0] for s in window]), np.array([s[2] for s in window])
+        return float(np.linalg.lstsq(np.vstack([np.ones_like(depth), depth]).T, phi, rcond=None)[0][0])
+    return {key: intercept(windows[key]) for key in ("near", "far", "all")}
+
+
 def power_law_exponent(window, phi_j):
     """Least-squares slope of log E against log(phi - phi_j) over the states above phi_j; None
     where fewer than 3."""

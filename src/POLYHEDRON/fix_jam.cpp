@@ -317,8 +317,9 @@ double FixJam::relative_ftol() const
    judged by the residual whatever stopped the minimizer: a relaxation
    that ended on D_E, a cap or a failed line search may still be (or not
    be) in equilibrium. A relaxation halted below the floor was cut off
-   there, at the expansion's end, and is not, whatever its residual (which
-   ftol 1e10, the paper's D_E alone, would otherwise let through).
+   there (the state that ends the expansion, or a dilute early state of the
+   consolidation) and is not, whatever its residual (which ftol 1e10, the
+   paper's D_E alone, would otherwise let through).
 ------------------------------------------------------------------------- */
 
 bool FixJam::in_equilibrium(const JamRecord &r) const
