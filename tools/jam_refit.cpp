@@ -66,7 +66,9 @@ int main(int argc, char **argv)
 {
   if (argc != 3) fail("usage: jam_refit FILE.csv FLOOR");
   const std::string path = argv[1];
-  const double floor = number(argv[2], "the command line", 0);
+  char *end = nullptr;
+  const double floor = std::strtod(argv[2], &end);
+  if (*argv[2] == '\0' || *end != '\0') fail(std::string("FLOOR '") + argv[2] + "' is not a number");
   std::ifstream in(path);
   if (!in) fail("cannot open " + path);
   std::string line;
@@ -80,10 +82,12 @@ int main(int argc, char **argv)
   const bool has_g = col.index.count("G") > 0;
 
   std::vector<std::vector<std::string>> rows;
+  std::vector<int> line_of;    // each row's line in the file, for the error messages
   std::size_t first = 0;    // the last expansion: the rows after the last consolidated state
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
     rows.push_back(split(line));
+    line_of.push_back(n);
     if (rows.back().size() != header.size())
       fail(path + " line " + std::to_string(n) + ": " + std::to_string(rows.back().size()) + " fields, the header has " +
            std::to_string(header.size()));
@@ -94,17 +98,18 @@ int main(int argc, char **argv)
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto &row = rows[k];
     if (row[stage] != "expand") continue;
-    const bool halted_below_floor = row[stop] == "halt" && number(row[energy], path, 0) < floor;
+    auto value = [&](std::size_t column) { return number(row[column], path, line_of[k]); };
+    const bool halted_below_floor = row[stop] == "halt" && value(energy) < floor;
     const bool in_equilibrium = row[equilibrium] == "1" && !halted_below_floor;
     excluded += in_equilibrium ? 0 : 1;
     if (k < first || !in_equilibrium || row[undone] == "1") continue;
-    p.push_back(number(row[phi], path, 0));
-    e.push_back(number(row[energy], path, 0));
-    d.push_back(number(row[depth], path, 0));
-    zs.push_back(number(row[z], path, 0));
-    zb.push_back(number(row[backbone], path, 0));
-    pr.push_back(number(row[pressure], path, 0));
-    g.push_back(has_g && !row[col.of("G")].empty() ? number(row[col.of("G")], path, 0) : 0.0);
+    p.push_back(value(phi));
+    e.push_back(value(energy));
+    d.push_back(value(depth));
+    zs.push_back(value(z));
+    zb.push_back(value(backbone));
+    pr.push_back(value(pressure));
+    g.push_back(has_g && !row[col.of("G")].empty() ? value(col.of("G")) : 0.0);
   }
   const auto f = PolyGeom::fit_jamming(p, e, d, zs, pr, g), fb = PolyGeom::fit_jamming(p, e, d, zb, pr, g);
   std::printf("{\n%s  \"states_out_of_equilibrium\": %d\n}\n", PolyGeom::jamming_fit_json(f, fb).c_str(), excluded);
