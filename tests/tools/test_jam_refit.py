@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Checks of jam_refit (tools/jam_refit.cpp): it reproduces, number for number, the fits fix jam
 wrote for the committed example runs, and a state halted below the floor that an old CSV marks in
-equilibrium changes nothing. usage: test_jam_refit.py REPO_ROOT JAM_REFIT"""
+equilibrium changes nothing; tools/study_report.py's window_phi_js gives fix jam's phi_J over fix
+jam's own window. usage: test_jam_refit.py REPO_ROOT JAM_REFIT"""
+import csv as csv_reader
 import glob
 import json
 import os
@@ -10,6 +12,8 @@ import sys
 import tempfile
 
 root, tool = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(root, "tools"))
+import study_report    # noqa: E402
 FIT_KEYS = ["phi_J", "phi_J_bounded", "phi_J_window_spread", "fit_phi_range", "beta", "Z_J", "Z_J_no_rattlers",
             "p_exponent", "G_exponent", "states_out_of_equilibrium"]
 failures = []
@@ -32,6 +36,9 @@ for csv in examples:
     again = refit(csv, written["parameters"]["floor"])
     differ = [k for k in FIT_KEYS if again[k] != written[k]]
     check(f"{os.path.basename(csv)}: the fits fix jam wrote", not differ, f"(differ: {differ})")
+    near = study_report.window_phi_js({"jam": written, "rows": list(csv_reader.DictReader(open(csv)))})["near"]
+    check(f"{os.path.basename(csv)}: window_phi_js over fix jam's window", written["phi_J_bounded"] or
+          abs(near - written["phi_J"]["value"]) <= 1e-12, f"({near!r} against {written['phi_J']['value']!r})")
 
 with tempfile.TemporaryDirectory() as work:
     csv = examples[0]
