@@ -5,9 +5,9 @@ states were left at, and over the starts the mean with its 95% interval and the 
 phi_J and of Z_J; then the mean contact number of the expansion states above the energy floor in
 quarter-decade bins of contact depth, which compares the engines' states without a fit, and Z_J
 refitted (Z = Z_J + a (phi - phi_J)^1/2 with fix jam's phi_J, least squares, as fix jam fits it) over
-fix jam's window without its state nearest jamming. Each start is labelled by doc/study's phase rule (tools/study_report.py: nematic S
-of the final state, from its data.jam_* file, and beta; without the data file by beta alone, ordered
-below 3); the means and pairs are over the disordered starts.
+fix jam's window without its state nearest jamming. Each start is labelled by doc/study's phase rule
+(tools/study_report.py: nematic S of the final state, from its data.jam_* file, and beta; without the
+data file by beta alone, ordered below 3); the means and pairs are over the disordered starts.
   bench/paper_engine/compare.py cg=DIR newton_de=DIR newton=DIR"""
 import csv
 import glob
@@ -54,8 +54,7 @@ def runs(folder):
         prefix = name.rsplit("_", 1)[0]
         data_file = os.path.join(os.path.dirname(path), f"data.jam_{name}")
         s = nematic_order(data_file, SHAPE_OF_PREFIX.get(prefix, prefix)) if os.path.exists(data_file) else None
-        window = [r for r in rows if r["stage"] == "expand" and d["fit_phi_range"]
-                  and d["fit_phi_range"][0] <= float(r["phi"]) <= d["fit_phi_range"][1]]
+        window = study_report.fitted_states({"jam": d, "rows": rows})
         found[seed] = {"phi_J": d["phi_J"]["value"], "beta": d["beta"]["value"], "Z_J": d["Z_J"]["value"],
                        "Z_J_without_nearest": z_j_without_nearest(window, d["phi_J"]["value"]),
                        "S": s, "phase": phase(d["beta"]["value"], s),
