@@ -14,5 +14,6 @@ add_executable(accuracy_overlap accuracy_overlap.cpp ${CMAKE_SOURCE_DIR}/tests/k
 target_link_libraries(accuracy_overlap PRIVATE polyhedron_kernel ${QHULL_R_LIBRARY})
 target_compile_definitions(accuracy_overlap PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")
 
-add_executable(kernel_exits kernel_exits.cpp)
-target_link_libraries(kernel_exits PRIVATE polyhedron_kernel)
+add_executable(kernel_exits kernel_exits.cpp ${CMAKE_SOURCE_DIR}/tests/kernel/shape_corpus.cpp)
+target_link_libraries(kernel_exits PRIVATE polyhedron_kernel ${QHULL_R_LIBRARY})
+target_compile_definitions(kernel_exits PRIVATE POLYHEDRON_POTENTIALS_DIR="${CMAKE_SOURCE_DIR}/potentials")

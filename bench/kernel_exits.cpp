@@ -9,6 +9,7 @@
 // the summed circumradii, random orientations, V = 0).
 #include "packing_pairs.h"
 #include "polyhedron_overlap.h"
+#include "../tests/kernel/shape_corpus.h"
 
 #include <algorithm>
 #include <chrono>
@@ -82,12 +83,6 @@ double nanoseconds_per_call(const ConvexShape &s, const std::vector<std::pair<Po
   return 1e9 * best;
 }
 
-Eigen::Quaterniond random_rotation(std::mt19937_64 &rng)
-{
-  std::normal_distribution<double> normal;
-  return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
-}
-
 // separated pairs of the shape, B's centre at a random distance below the summed circumradii
 std::vector<std::pair<Pose, Pose>> random_separated_poses(const ConvexShape &s, int count, OverlapCalculator &calc)
 {
@@ -98,7 +93,7 @@ std::vector<std::pair<Pose, Pose>> random_separated_poses(const ConvexShape &s, 
     const Vec3 dir(uni(rng), uni(rng), uni(rng));
     if (dir.norm() > 1.0 || dir.norm() < 1e-3) continue;
     const double distance = s.circumradius * (uni(rng) + 1.0);
-    const Pose a{Vec3::Zero(), random_rotation(rng)}, b{distance * dir.normalized(), random_rotation(rng)};
+    const Pose a{Vec3::Zero(), PolyTest::random_rotation(rng)}, b{distance * dir.normalized(), PolyTest::random_rotation(rng)};
     if (calc.volume(s, a, s, b) == 0.0) list.push_back({a, b});
   }
   return list;

@@ -98,6 +98,12 @@ def expansion_windows(record):
     return {"all": states, "near": near, "far": [s for s in states if s[2] > WINDOW * d0]}
 
 
+def line_intercept(x, y):
+    """Intercept of the least-squares line y = a + b x."""
+    x = np.asarray(x, dtype=float)
+    return float(np.linalg.lstsq(np.vstack([np.ones_like(x), x]).T, np.asarray(y, dtype=float), rcond=None)[0][0])
+
+
 def window_phi_js(record):
     """phi_J refitted from the start's CSV as the intercept of phi against depth over the windows of
     expansion_windows (the near one is fix jam's, whose phi_J it reproduces unless fix jam bounded
@@ -105,13 +111,8 @@ def window_phi_js(record):
     windows = expansion_windows(record)
     if windows is None:
         return None
-
-    def intercept(window):
-        if len(window) < 3:
-            return None
-        phi, depth = np.array([s[0] for s in window]), np.array([s[2] for s in window])
-        return float(np.linalg.lstsq(np.vstack([np.ones_like(depth), depth]).T, phi, rcond=None)[0][0])
-    return {key: intercept(windows[key]) for key in ("near", "far", "all")}
+    return {key: line_intercept([s[2] for s in w], [s[0] for s in w]) if len(w) >= 3 else None
+            for key, w in windows.items()}
 
 
 def power_law_exponent(window, phi_j):

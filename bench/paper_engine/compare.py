@@ -21,17 +21,10 @@ from scipy import stats
 
 REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(REPO, "tools"))
-import structure    # noqa: E402
+import study    # noqa: E402
 import study_report    # noqa: E402
 
 SHAPE_OF_PREFIX = {"tetra": "tetrahedron"}
-
-
-def nematic_order(data_file, shape):
-    vertices, faces = structure.read_shape(os.path.join(REPO, "potentials", "platonic.poly"), shape)
-    _, q, _ = structure.read_last_snapshot(data_file)
-    axes = structure.unique_directions(structure.face_normals(vertices, faces))
-    return structure.nematic_order(structure.rotation_matrices(q), axes)[0]
 
 
 def phase(beta, s):
@@ -53,7 +46,8 @@ def runs(folder):
         name = os.path.basename(path)[4:-5]    # jam_PREFIX_N.json
         prefix = name.rsplit("_", 1)[0]
         data_file = os.path.join(os.path.dirname(path), f"data.jam_{name}")
-        s = nematic_order(data_file, SHAPE_OF_PREFIX.get(prefix, prefix)) if os.path.exists(data_file) else None
+        s = study.structure_of(data_file, SHAPE_OF_PREFIX.get(prefix, prefix),
+                               os.path.join(REPO, "potentials", "platonic.poly"))["S"] if os.path.exists(data_file) else None
         window = study_report.fitted_states({"jam": d, "rows": rows})
         found[seed] = {"phi_J": d["phi_J"]["value"], "beta": d["beta"]["value"], "Z_J": d["Z_J"]["value"],
                        "Z_J_without_nearest": z_j_without_nearest(window, d["phi_J"]["value"]),
@@ -69,9 +63,7 @@ def z_j_without_nearest(window, phi_j):
     kept = sorted(window, key=lambda r: float(r["phi"]))[1:]
     if len(kept) < 3:
         return None
-    x = np.sqrt([float(r["phi"]) - phi_j for r in kept])
-    z = np.array([float(r["Z"]) for r in kept])
-    return float(np.linalg.lstsq(np.vstack([np.ones_like(x), x]).T, z, rcond=None)[0][0])
+    return study_report.line_intercept(np.sqrt([float(r["phi"]) - phi_j for r in kept]), [float(r["Z"]) for r in kept])
 
 
 def ordered(run):
