@@ -13,6 +13,9 @@
 #        LMP=/path/to/lmp bench/relax/run.sh ...   (another build, e.g. an earlier release's)
 #        SNAPSHOT_TRUST=diagonal SNAPSHOT_FACTOR=needed bench/relax/run.sh ...   (snapshots made by today's
 #        engine, faster at N = 400; the N = 25 and 100 tables' snapshots: sphere, first)
+#        SNAPSHOTS=DIR bench/relax/run.sh OUT tetrahedron:2000   (the snapshots of a jam run made elsewhere: DIR
+#        holds its CSV, jam.csv or the one jam_*.csv, and a restart file per state, state.K.restart)
+#        STEPS="78 86" bench/relax/run.sh ...   (these states instead of the choice below)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
@@ -33,18 +36,27 @@ cap_for() { echo $(( 2500000 / $1 )); }
 
 for system in "${systems[@]}"; do
   shape=${system%%:*} n=${system##*:}
-  dir=$out/$shape-$n
-  mkdir -p "$dir"
-  [ -f "$dir/jam.json" ] || "$lmp" -in "$here/in.snapshots" -var shape "$shape" -var N "$n" -var dir "$dir" \
-    -var potentials "$repo/potentials" -var trust "${SNAPSHOT_TRUST:-sphere}" -var factor "${SNAPSHOT_FACTOR:-first}" \
-    -log "$dir/log.snapshots" -screen none
+  if [ -n "${SNAPSHOTS:-}" ]; then
+    dir=$(cd "$SNAPSHOTS" && pwd)
+    csv=$dir/jam.csv
+    [ -f "$csv" ] || csv=$(ls "$dir"/jam_*.csv)
+  else
+    dir=$out/$shape-$n
+    csv=$dir/jam.csv
+    mkdir -p "$dir"
+    [ -f "$dir/jam.json" ] || "$lmp" -in "$here/in.snapshots" -var shape "$shape" -var N "$n" -var dir "$dir" \
+      -var potentials "$repo/potentials" -var trust "${SNAPSHOT_TRUST:-sphere}" -var factor "${SNAPSHOT_FACTOR:-first}" \
+      -log "$dir/log.snapshots" -screen none
+  fi
   # steps to benchmark: the consolidated state's relaxation and the last two equilibrium expansion states
-  steps=$(/usr/bin/python3 - "$dir/jam.csv" <<'PY'
+  # (or STEPS), each with the strain that led to it
+  steps=$(/usr/bin/python3 - "$csv" ${STEPS:-} <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 expand = [r for r in rows if r["stage"] == "expand"]
 good = [r for r in expand if r["equilibrium"] == "1" and float(r["energy"]) > 0]
-chosen = [expand[0]] + good[-2:]
+asked = [int(k) for k in sys.argv[2:]]
+chosen = [r for r in rows if int(r["step"]) in asked] if asked else [expand[0]] + good[-2:]
 for r in chosen:
     step = int(r["step"])
     before = next(p for p in rows if int(p["step"]) == step - 1)
