@@ -16,6 +16,7 @@
 #        SNAPSHOTS=DIR bench/relax/run.sh OUT tetrahedron:2000   (the snapshots of a jam run made elsewhere: DIR
 #        holds its CSV, jam.csv or the one jam_*.csv, and a restart file per state, state.K.restart)
 #        STEPS="78 86" bench/relax/run.sh ...   (these states instead of the choice below)
+#        CAP=40000 STYLES="cg fire" bench/relax/run.sh ...   (another cap on force evaluations per relaxation)
 # For each system: a jam run with a restart file per state (in.snapshots), then three snapshots:
 # the state whose relaxation gave the consolidated state, and the last two equilibrium expansion
 # states' predecessors, each strained affinely to the phi of the state it led to (in.relax).
@@ -25,14 +26,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 lmp=${LMP:-$repo/build/lmp}
+# restart files name their shape library by the path they were written with; this resolves it elsewhere
+export LAMMPS_POTENTIALS=${LAMMPS_POTENTIALS:-$repo/potentials}
 out=$(mkdir -p "$1" && cd "$1" && pwd)
 shift
 systems=("$@")
 [ ${#systems[@]} -eq 0 ] && systems=(tetrahedron:25 cube:25 octahedron:25 dodecahedron:25 icosahedron:25 tetrahedron:100)
 mkdir -p "$out/trace"
 
-# evaluations cap per relaxation, so that FIRE's and CG's slow tails end in bounded time
-cap_for() { echo $(( 2500000 / $1 )); }
+# evaluations cap per relaxation, so that FIRE's and CG's slow tails end in bounded time (CAP=M: M instead)
+cap_for() { echo "${CAP:-$(( 2500000 / $1 ))}"; }
 
 for system in "${systems[@]}"; do
   shape=${system%%:*} n=${system##*:}

@@ -65,12 +65,13 @@ def main(argv):
     logs = [a for a in argv if a != "--rows"]
     rows = states(logs)
     if rows_too:
-        print("| step | stage | phi | E/N | iterations | evaluations | loop s | s per iteration | stop |")
-        print("|---:|---|---:|---:|---:|---:|---:|---:|---|")
+        print("| step | stage | phi | E/N | iterations | evaluations | loop s | s per iteration | pair CPU us per evaluation and particle | stop |")
+        print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---|")
         for r in rows:
             per = r["loop_s"] / r["iterations"] if r["iterations"] else 0.0
+            pair = 1e6 * r["pair_s"] / (r["evaluations"] * r["atoms"]) if r["evaluations"] else 0.0
             print(f"| {r['step']} | {r['stage']} | {r['phi']:.4f} | {r['energy']:.3e} | {r['iterations']} | "
-                  f"{r['evaluations']} | {r['loop_s']:.1f} | {per:.2f} | {r['stop']} |")
+                  f"{r['evaluations']} | {r['loop_s']:.1f} | {per:.2f} | {pair:.2f} | {r['stop']} |")
         print()
     print(summary(rows))
 
