@@ -62,6 +62,10 @@ add_test(NAME StructureTool.KnownPackings
 add_test(NAME JamRefit.ReproducesTheFitsFixJamWrote
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_jam_refit.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:jam_refit>)
 
+# bench/scale/state_times.py: a jam run's time per state, against the examples' CSV files and logs.
+add_test(NAME StateTimes.AgreesWithFixJamsCsv
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_state_times.py ${CMAKE_SOURCE_DIR})
+
 # The ensemble study driver in quick mode: run, kill -9 and resume, report (doc/study).
 add_test(NAME StudyDriver.QuickModeEndToEnd
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_study.py ${CMAKE_SOURCE_DIR})

@@ -11,18 +11,13 @@ import subprocess
 import sys
 import tempfile
 
+from checks import check, finish    # tests/tools/checks.py, beside this script
+
 root, tool = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(root, "tools"))
 import study_report    # noqa: E402
 FIT_KEYS = ["phi_J", "phi_J_bounded", "phi_J_window_spread", "fit_phi_range", "beta", "Z_J", "Z_J_no_rattlers",
             "p_exponent", "G_exponent", "states_out_of_equilibrium"]
-failures = []
-
-
-def check(name, ok, detail=""):
-    print(f"{'ok' if ok else 'FAIL'}: {name} {detail}")
-    if not ok:
-        failures.append(name)
 
 
 def refit(csv, floor):
@@ -59,5 +54,4 @@ with tempfile.TemporaryDirectory() as work:
     bad = subprocess.run([tool, os.path.join(work, "missing.csv"), "1e-11"], capture_output=True, text=True)
     check("a missing file is an error naming it", bad.returncode != 0 and "missing.csv" in bad.stderr, bad.stderr.strip())
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -10,16 +10,11 @@ import tempfile
 
 import numpy as np
 
+from checks import check, finish    # tests/tools/checks.py, beside this script
+
 root = sys.argv[1]
 tool = os.path.join(root, "tools", "structure.py")
 shapes = os.path.join(root, "potentials", "platonic.poly")
-failures = []
-
-
-def check(name, ok, detail=""):
-    print(f"{'ok' if ok else 'FAIL'}: {name} ({detail})")
-    if not ok:
-        failures.append(name)
 
 
 def write_dump(path, x, q, side):
@@ -96,5 +91,4 @@ with tempfile.TemporaryDirectory() as work:
     same = all(np.allclose(rows[c], rows_data[c], rtol=1e-12, atol=1e-12, equal_nan=True) for c in rows.dtype.names)
     check("a write_data file gives the dump's S and table", abs(s_data - s) < 1e-6 and same, f"S {s_data:.15f} against {s:.15f}")
 
-print(f"{8 - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

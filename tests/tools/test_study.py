@@ -14,18 +14,13 @@ import time
 
 import numpy as np
 
+from checks import check, finish    # tests/tools/checks.py, beside this script
+
 root = sys.argv[1]
 driver = [sys.executable, os.path.join(root, "tools", "study.py")]
 sys.path.insert(0, os.path.join(root, "tools"))
 import study_report  # noqa: E402
 
-failures = []
-
-
-def check(name, ok, detail=""):
-    print(f"{'ok' if ok else 'FAIL'}: {name} {detail}")
-    if not ok:
-        failures.append(name)
 
 
 def run(out):
@@ -132,5 +127,4 @@ with tempfile.TemporaryDirectory() as work:
                                                  for t in ("Table I", "Table II")))
     print(f"(the killed run had recorded {recorded} start(s) when it was killed)")
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()
