@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Checks of bench/scale/state_times.py against what fix jam wrote itself: on each example's reference
 log, one state per CSV row with the CSV's step, stage, iterations and evaluations, the loop times adding
-up to the log's own, the shear probes' evaluations counted where fix jam probes; and the same states when the log is cut in two inside a relaxation, as a run
-resumed from inside one leaves it. usage: test_state_times.py REPO_ROOT"""
+up to the log's own, the shear probes' evaluations counted where fix jam probes; the same states when the
+log is cut in two inside a relaxation, as a run resumed from inside one leaves it, and when a part lost
+a state's jam line with the log's buffer. usage: test_state_times.py REPO_ROOT"""
 import csv
 import glob
 import importlib.util
@@ -55,6 +56,26 @@ for log in sorted(glob.glob(os.path.join(examples, "log.*.jam_*"))):
     check(f"{name}: a log cut inside a relaxation gives the same states",
           [(s["step"], s["evaluations"], round(s["loop_s"], 9)) for s in split]
           == [(s["step"], s["evaluations"], round(s["loop_s"], 9)) for s in states])
+
+    # a part killed after that state's relaxation, its jam line lost with the log's buffer, and the
+    # next part resumed from inside the next state's relaxation: the lost line's state keeps its own
+    # time and counts, and only the next state is marked resumed
+    def key(s):
+        return (s["step"], s["iterations"], s["evaluations"], s["all_evaluations"], round(s["loop_s"], 9))
+
+    longest = max(range(1, len(states) - 1), key=lambda k: states[k]["iterations"])    # one follows it
+    with tempfile.TemporaryDirectory() as tmp:
+        parts = [os.path.join(tmp, "part1"), os.path.join(tmp, "part2")]
+        open(parts[0], "w").writelines(lines[:closes[longest]])
+        open(parts[1], "w").writelines(["read_restart    jam.inside.a.restart\n"] + lines[closes[longest] + 1:])
+        lost = state_times.states(parts)
+    check(f"{name}: a state whose jam line was lost keeps its time, iterations and evaluations",
+          [key(s) for s in lost] == [key(s) for s in states], f"state {states[longest]['step']}")
+    check(f"{name}: that state's phi, energy and stop are unknown, the others' as logged",
+          all((s["phi"] is None) == (k == longest) and (k == longest or s["phi"] == t["phi"])
+              for k, (s, t) in enumerate(zip(lost, states))))
+    check(f"{name}: the state resumed from an inside restart, and only it, is marked resumed",
+          [k for k, s in enumerate(lost) if s["resumed"]] == [longest + 1])
 
 summary = state_times.summary(state_times.states(sorted(glob.glob(os.path.join(examples, "log.*.jam_tetra*")))))
 check("summary has a row per stage and one for all", all(f"| {s} |" in summary for s in ("consolidate", "expand", "all")))
