@@ -80,6 +80,7 @@ void Jam::command(int narg, char **arg)
   add_helpers();
   for (int done = 0; fix->protocol.stage() != JamStage::DONE && done != limit; done++) {
     // a restart written inside a relaxation already has this step's strain in its box
+    const bool resumed_inside = fix->strained;
     if (!fix->strained) apply_strain(fix->protocol.pending_strain());
     fix->strained = true;
     relax(fix->protocol.halt_energy(), fix->etol(fix->protocol.stage()));
@@ -113,6 +114,7 @@ void Jam::command(int narg, char **arg)
                      record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
                      record.residual, record.stop_name(), record.undone ? " (E fell too far: step undone)" : "",
                      fix->protocol.pending_strain());
+    if (resumed_inside && comm->me == 0) note_resumed_relaxation(record);
     if (fix->protocol.stage() == JamStage::DONE && fix->protocol.ends_expansion(unrelaxed) && comm->me == 0)
       utils::logmesg(lmp, "jam: the expansion ends: {} states in a row out of equilibrium above the floor "
                      "(fix jam unrelaxed {}); the fits use the states before them\n", unrelaxed,
@@ -176,6 +178,24 @@ void Jam::apply_strain(double volumetric)
   if (volumetric == 0.0) return;
   const double s = std::cbrt(1.0 + volumetric);
   input->one(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap", s));
+}
+
+/* ----------------------------------------------------------------------
+   a relaxation resumed from a restart file written inside it: restart files
+   keep no minimizer history (CG's search direction, Newton's trust radius),
+   so the minimizer started afresh there, and a stop on the energy change
+   alone, which depends on that history, may come sooner than without the
+   restart (bench/README.md: a paper-engine relaxation resumed in a crawl
+   stopped after 2 iterations)
+------------------------------------------------------------------------- */
+
+void Jam::note_resumed_relaxation(const JamRecord &record)
+{
+  const bool energy_alone = !relative_ftol || fix->relative_ftol() >= 1.0;
+  utils::logmesg(lmp, "jam step {}: resumed inside its relaxation from a restart file; its iterations are counted "
+                 "from the restart ({}), where the minimizer began its search anew{}\n", record.step,
+                 (long) record.iterations, energy_alone ? ", so with the energy criterion alone it may have "
+                 "stopped sooner than the uninterrupted relaxation would have" : "");
 }
 
 /* ----------------------------------------------------------------------

@@ -17,6 +17,7 @@
 #include <sstream>
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using LAMMPS_NS::FixJam;
 using PolyGeom::JamStage;
 
@@ -119,7 +120,10 @@ TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
   random_cubes(8);
   command("restart 5 mid.*.restart");
   command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file mid");
+  command("log uninterrupted.log");
   command("jam protocol steps 12");
+  command("log none");
+  EXPECT_THAT(file_text("uninterrupted.log"), Not(HasSubstr("resumed inside")));
   int checked = 0;
   for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 3; step += 5) {
     start();
@@ -128,9 +132,16 @@ TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
     if (!jam_fix()->strained) continue;
     const double box = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
     const std::size_t before = jam_fix()->history.size();
+    command("log resumed.log");
     command("jam protocol steps 1");
+    command("log none");
     ASSERT_EQ(jam_fix()->history.size(), before + 1);
     EXPECT_NEAR(jam_fix()->history.back().phi, 8.0 / box, 1e-14) << "restart at timestep " << step;
+    // the log says that the relaxation's iterations are those after the restart
+    EXPECT_THAT(file_text("resumed.log"),
+                HasSubstr(fmt::format("jam step {}: resumed inside its relaxation from a restart file; its "
+                                      "iterations are counted from the restart ({})", jam_fix()->history.back().step,
+                                      (long) jam_fix()->history.back().iterations)));
     checked++;
   }
   EXPECT_GE(checked, 1) << "no restart file was written inside a relaxation";
