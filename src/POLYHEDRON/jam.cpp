@@ -84,6 +84,8 @@ void Jam::command(int narg, char **arg)
     if (!fix->strained) apply_strain(fix->protocol.pending_strain());
     fix->strained = true;
     relax(fix->protocol.halt_energy(), fix->etol(fix->protocol.stage()));
+    const auto *polyhedron_min = dynamic_cast<MinPolyhedron *>(update->minimize);
+    const bool search_kept = polyhedron_min && polyhedron_min->search_resumed();
     JamRecord record = measure();
     const JamStage before = fix->protocol.stage();
     const int backoffs = fix->protocol.backoffs();
@@ -114,7 +116,7 @@ void Jam::command(int narg, char **arg)
                      record.z[0], record.depth, (long) record.iterations, (long) record.evaluations,
                      record.residual, record.stop_name(), record.undone ? " (E fell too far: step undone)" : "",
                      fix->protocol.pending_strain());
-    if (resumed_inside && comm->me == 0) note_resumed_relaxation(record);
+    if (resumed_inside && comm->me == 0) note_resumed_relaxation(record, search_kept);
     if (fix->protocol.stage() == JamStage::DONE && fix->protocol.ends_expansion(unrelaxed) && comm->me == 0)
       utils::logmesg(lmp, "jam: the expansion ends: {} states in a row out of equilibrium above the floor "
                      "(fix jam unrelaxed {}); the fits use the states before them\n", unrelaxed,
@@ -181,21 +183,22 @@ void Jam::apply_strain(double volumetric)
 }
 
 /* ----------------------------------------------------------------------
-   a relaxation resumed from a restart file written inside it: restart files
-   keep no minimizer history (CG's search direction, Newton's trust radius),
-   so the minimizer started afresh there, and a stop on the energy change
-   alone, which depends on that history, may come sooner than without the
-   restart (bench/README.md: a paper-engine relaxation resumed in a crawl
-   stopped after 2 iterations)
+   a relaxation resumed from a restart file written inside it. Only
+   polyhedron/cg keeps its search in restart files; every other minimizer
+   starts afresh there (no CG direction, no trust radius), and a stop on the
+   energy change alone, which depends on that history, may come sooner than
+   without the restart (bench/README.md: a paper-engine relaxation resumed in
+   a crawl stopped after 2 iterations, before the search was kept)
 ------------------------------------------------------------------------- */
 
-void Jam::note_resumed_relaxation(const JamRecord &record)
+void Jam::note_resumed_relaxation(const JamRecord &record, bool went_on)
 {
   const bool energy_alone = !relative_ftol || fix->relative_ftol() >= 1.0;
   utils::logmesg(lmp, "jam step {}: resumed inside its relaxation from a restart file; its iterations are counted "
-                 "from the restart ({}), where the minimizer began its search anew{}\n", record.step,
-                 (long) record.iterations, energy_alone ? ", so with the energy criterion alone it may have "
-                 "stopped sooner than the uninterrupted relaxation would have" : "");
+                 "from the restart ({}), where the minimizer {}{}\n", record.step, (long) record.iterations,
+                 went_on ? "went on with the search the file kept" : "began its search anew",
+                 !went_on && energy_alone ? ", so with the energy criterion alone it may have stopped sooner than "
+                                            "the uninterrupted relaxation would have" : "");
 }
 
 /* ----------------------------------------------------------------------

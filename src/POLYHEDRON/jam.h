@@ -41,7 +41,7 @@ class Jam : public Command {
   void apply_strain(double volumetric);
   void write_restart_file();
   void relax(double halt_energy, double etol);
-  void note_resumed_relaxation(const struct JamRecord &record);
+  void note_resumed_relaxation(const struct JamRecord &record, bool went_on);
   struct JamRecord measure();
   void evaluate(std::initializer_list<const char *> tallied);
   double shear_modulus();

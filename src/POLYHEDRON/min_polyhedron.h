@@ -29,6 +29,8 @@ class MinPolyhedron : public Min {
   double fnorm_max() override;
   // the relative residual that double-precision coordinates allow at the final state (0: not estimated)
   double residual_floor() const { return floor_estimate; }
+  // the last minimization went on with a search that a restart file kept (not started afresh)
+  bool search_resumed() const { return resumed_search; }
 
  protected:
   // energy changes this small relative to the energy are rounding, not a trend (near jamming the
@@ -37,6 +39,7 @@ class MinPolyhedron : public Min {
 
   class PairPolyhedronOverlap *pair;
   double floor_estimate;
+  bool resumed_search = false;
 
   void rotate_by(int i, const double *rate, double step);
   // global sums of |gradient|^2 and of the contact forces, and the relative residual from them

@@ -28,6 +28,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_minimize.h"
+#include "fix_polyhedron_cg_history.h"
+#include "modify.h"
 #include "pair_polyhedron_overlap.h"
 #include "rank_sums.h"
 #include "timer.h"
@@ -53,6 +55,28 @@ static constexpr double GOLDEN = 0.3819660112501051;    // (3 - sqrt 5) / 2
 MinPolyhedronCG::MinPolyhedronCG(LAMMPS *lmp) :
     MinPolyhedron(lmp), hx(nullptr), hu(nullptr), fx(nullptr), fu(nullptr), last_drop(0.0), along(0.0)
 {
+}
+
+MinPolyhedronCG::~MinPolyhedronCG()
+{
+  if (modify->get_fix_by_id(FixPolyhedronCGHistory::ID)) modify->delete_fix(FixPolyhedronCGHistory::ID);
+}
+
+/* ----------------------------------------------------------------------
+   the history fix is made here, before LAMMPS's init discards what a
+   restart file held for fixes not defined by then
+------------------------------------------------------------------------- */
+
+void MinPolyhedronCG::init()
+{
+  MinPolyhedron::init();
+  if (!modify->get_fix_by_id(FixPolyhedronCGHistory::ID))
+    modify->add_fix(fmt::format("{0} all {0}", FixPolyhedronCGHistory::ID));
+}
+
+FixPolyhedronCGHistory *MinPolyhedronCG::history() const
+{
+  return dynamic_cast<FixPolyhedronCGHistory *>(modify->get_fix_by_id(FixPolyhedronCGHistory::ID));
 }
 
 /* ----------------------------------------------------------------------
@@ -261,10 +285,27 @@ bool MinPolyhedronCG::next_direction()
 
 int MinPolyhedronCG::iterate(int maxiter)
 {
+  FixPolyhedronCGHistory *kept = history();
+  kept->track(this);
+  const int stop = search(maxiter);
+  kept->track(nullptr);
+  return stop;
+}
+
+/* ----------------------------------------------------------------------
+   from a restart file written inside a polyhedron/cg minimization, its
+   search goes on where it was; otherwise the first step is steepest descent
+------------------------------------------------------------------------- */
+
+int MinPolyhedronCG::search(int maxiter)
+{
   alpha_final = 0.0;
   if (fnorm_sqr() == 0.0) return ZEROFORCE;
-  steepest_descent();
-  last_drop = 0.0;
+  resumed_search = history()->resume(*this);
+  if (!resumed_search) {
+    steepest_descent();
+    last_drop = 0.0;
+  }
 
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;

@@ -23,9 +23,13 @@ namespace LAMMPS_NS {
 // The paper's scaled Polak-Ribiere conjugate gradients with its line search (Smith, Alam and
 // Fisher 2010, Sec. III A and App. B) over centroids and orientations (criteria: MinPolyhedron).
 class MinPolyhedronCG : public MinPolyhedron {
+  friend class FixPolyhedronCGHistory;    // writes the search into restart files and reads it back
+
  public:
   MinPolyhedronCG(class LAMMPS *);
+  ~MinPolyhedronCG() override;
 
+  void init() override;
   void setup_style() override;
   void reset_vectors() override;
   int iterate(int) override;
@@ -47,6 +51,8 @@ class MinPolyhedronCG : public MinPolyhedron {
   double largest_direction_component() const;
   void steepest_descent();
   bool next_direction();
+  int search(int maxiter);
+  class FixPolyhedronCGHistory *history() const;
 };
 
 }    // namespace LAMMPS_NS

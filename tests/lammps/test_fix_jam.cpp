@@ -147,6 +147,31 @@ TEST_F(FixJamTest, ARestartWrittenInsideARelaxationIsNotStrainedAgain)
   EXPECT_GE(checked, 1) << "no restart file was written inside a relaxation";
 }
 
+TEST_F(FixJamTest, APolyhedronCGRelaxationResumedInsideGoesOnWithItsSearch)
+{
+  // the paper's CG keeps its search in restart files written inside it; fix jam's resumed state uses it
+  random_cubes(8);
+  command("min_style polyhedron/cg");
+  command("restart 5 cg.*.restart");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file cg");
+  command("jam protocol steps 30");
+  int checked = 0;
+  for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 2; step += 5) {
+    start();
+    if (!error_of(fmt::format("read_restart cg.{}.restart", step)).empty()) continue;
+    command("min_style polyhedron/cg");
+    command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file resumed");
+    if (!jam_fix()->strained) continue;
+    command("log resumed.log");
+    command("jam protocol steps 1");
+    command("log none");
+    EXPECT_THAT(file_text("resumed.log"), HasSubstr("where the minimizer went on with the search the file kept"))
+        << "restart at timestep " << step;
+    checked++;
+  }
+  EXPECT_GE(checked, 1) << "no restart file was written inside a relaxation";
+}
+
 TEST_F(FixJamTest, ResumingWithOtherParametersIsRefusedNamingTheParameter)
 {
   random_cubes(8);

@@ -5,6 +5,7 @@
 
 #include "force.h"
 #include "min.h"
+#include "min_polyhedron.h"
 #include "pair.h"
 #include "update.h"
 #include "variable.h"
@@ -229,6 +230,45 @@ TEST_P(MinPolyhedronCG, TheEnergyCriterionIsFreeOfTheEnergyScale)
   const auto [cg_soft, cg_soft_iterations] = relax("cg", 1e-9);
   EXPECT_LT(cg_soft_iterations, cg_stiff_iterations / 2) << cg_stiff << " " << cg_soft;
   EXPECT_GT(cg_soft, cg_stiff * (1.0 + 1e-6));
+}
+
+// A restart file written inside a polyhedron/cg minimization keeps its search (direction, last force,
+// last energy drop): resumed there, the minimization goes on as if never stopped, where a fresh
+// steepest-descent start ends elsewhere.
+TEST_P(MinPolyhedronCG, ARestartWrittenInsideGoesOnWithItsSearch)
+{
+  cube_crystal(3, 0.98);
+  command("displace_atoms all random 0.01 0.01 0.01 4321");
+  command("orient_polyhedra all perturb 0.02 8765");
+  const auto styles = [&] {
+    command("newton off on");    // reproducible yes sums without newton_pair
+    command("pair_style polyhedron/overlap 2.0 reproducible yes");
+    command("pair_coeff * * 1.0");
+    command("thermo_modify norm no");
+    command("min_style polyhedron/cg");
+  };
+  styles();
+  command("restart 20 inside.*.restart");
+  command("minimize 0 0 60 1000000");    // no criterion: 60 iterations
+  ASSERT_EQ(lmp->update->minimize->niter, 60);
+  const double uninterrupted = energy();
+
+  const auto resumed = [&](bool search_discarded) {
+    command("clear");
+    command("read_restart inside.20.restart");
+    styles();
+    // a run before the minimization: LAMMPS hands what the file holds for undefined fixes to no one
+    if (search_discarded) command("run 0 post no");
+    command("minimize 0 0 40 1000000");
+    EXPECT_EQ(lmp->update->minimize->niter, 40);
+    EXPECT_EQ(dynamic_cast<LAMMPS_NS::MinPolyhedron *>(lmp->update->minimize)->search_resumed(), !search_discarded);
+    return energy();
+  };
+  // to rounding (4e-16 relative when written: not bit for bit, the resumed run's atoms and lists
+  // being rebuilt from the file), where the fresh start is 0.7% away
+  const double kept = resumed(false), fresh = resumed(true);
+  EXPECT_NEAR(kept, uninterrupted, 1e-12 * uninterrupted);
+  EXPECT_GT(std::fabs(fresh - uninterrupted), 1e-4 * uninterrupted) << fresh << " " << uninterrupted;
 }
 
 TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
