@@ -11,11 +11,19 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "gather_on_rank0.h"
 #include "memory.h"
 #include "min_polyhedron_cg.h"
 #include "update.h"
 
+#include <unordered_map>
+#include <vector>
+
 using namespace LAMMPS_NS;
+
+// the global record: timestep, force . direction, last energy drop, atom count, then per atom its ID
+// and VALUES values
+static constexpr int HEADER = 4;
 
 /* ---------------------------------------------------------------------- */
 
@@ -23,22 +31,24 @@ FixPolyhedronCGHistory::FixPolyhedronCGHistory(LAMMPS *lmp, int narg, char **arg
     Fix(lmp, narg, arg), tracked(nullptr), stored(nullptr), restored(false), restored_step(-1),
     restored_along(0.0), restored_drop(0.0)
 {
-  restart_global = 1;
-  restart_peratom = 1;
   maxexchange = VALUES;
   FixPolyhedronCGHistory::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
 }
 
 FixPolyhedronCGHistory::~FixPolyhedronCGHistory()
 {
   atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(stored);
 }
 
 /* ---------------------------------------------------------------------- */
+
+void FixPolyhedronCGHistory::track(MinPolyhedronCG *search)
+{
+  tracked = search;
+  restart_global = search ? 1 : 0;
+}
 
 bool FixPolyhedronCGHistory::resume(MinPolyhedronCG &search)
 {
@@ -57,71 +67,57 @@ bool FixPolyhedronCGHistory::resume(MinPolyhedronCG &search)
 }
 
 /* ----------------------------------------------------------------------
-   global part: whether a search was in progress, its timestep and scalars
+   the tracked search, every atom's on rank 0 (collective)
 ------------------------------------------------------------------------- */
 
 void FixPolyhedronCGHistory::write_restart(FILE *fp)
 {
-  const double list[4] = {tracked ? 1.0 : 0.0, (double) update->ntimestep, tracked ? tracked->along : 0.0,
-                          tracked ? tracked->last_drop : 0.0};
-  if (comm->me == 0) {
-    const int size = (int) sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+  std::vector<double> mine;
+  mine.reserve((std::size_t) atom->nlocal * (1 + VALUES));
+  for (int i = 0; i < atom->nlocal; i++) {
+    mine.push_back((double) atom->tag[i]);
+    for (const double *v : {tracked->hx, tracked->hu, tracked->fx, tracked->fu})
+      for (int k = 0; k < 3; k++) mine.push_back(v[3 * i + k]);
   }
+  const std::vector<double> all = gather_on_rank0(mine, MPI_DOUBLE, world);
+  if (comm->me != 0) return;
+  const double header[HEADER] = {(double) update->ntimestep, tracked->along, tracked->last_drop,
+                                 (double) (all.size() / (1 + VALUES))};
+  const int size = (int) ((HEADER + all.size()) * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(header, sizeof(double), HEADER, fp);
+  fwrite(all.data(), sizeof(double), all.size(), fp);
 }
+
+/* ----------------------------------------------------------------------
+   each rank takes its atoms' values; the search is kept only if every
+   atom had one (collective: add_fix calls it on every rank)
+------------------------------------------------------------------------- */
 
 void FixPolyhedronCGHistory::restart(char *buf)
 {
   const double *list = (const double *) buf;
-  restored = list[0] != 0.0;
-  restored_step = (bigint) list[1];
-  restored_along = list[2];
-  restored_drop = list[3];
+  restored_step = (bigint) list[0];
+  restored_along = list[1];
+  restored_drop = list[2];
+  const bigint count = (bigint) list[3];
+  std::unordered_map<tagint, int> local;
+  for (int i = 0; i < atom->nlocal; i++) local[atom->tag[i]] = i;
+  bigint found = 0;
+  for (bigint n = 0; n < count; n++) {
+    const double *entry = list + HEADER + n * (1 + VALUES);
+    const auto at = local.find((tagint) entry[0]);
+    if (at == local.end()) continue;
+    for (int k = 0; k < VALUES; k++) stored[at->second][k] = entry[1 + k];
+    found++;
+  }
+  bigint total = 0;
+  MPI_Allreduce(&found, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  restored = total == atom->natoms && count == atom->natoms;
 }
 
 /* ----------------------------------------------------------------------
-   per atom: the search's vectors while one is tracked, else nothing
-   (buf[0] is the count, itself included, as other fixes read it)
-------------------------------------------------------------------------- */
-
-int FixPolyhedronCGHistory::pack_restart(int i, double *buf)
-{
-  if (!tracked) {
-    buf[0] = 1;
-    return 1;
-  }
-  buf[0] = VALUES + 1;
-  for (int k = 0; k < 3; k++) {
-    buf[1 + k] = tracked->hx[3 * i + k];
-    buf[4 + k] = tracked->hu[3 * i + k];
-    buf[7 + k] = tracked->fx[3 * i + k];
-    buf[10 + k] = tracked->fu[3 * i + k];
-  }
-  return VALUES + 1;
-}
-
-void FixPolyhedronCGHistory::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != VALUES + 1) return;
-  for (int k = 0; k < VALUES; k++) stored[nlocal][k] = extra[nlocal][m + 1 + k];
-}
-
-int FixPolyhedronCGHistory::maxsize_restart()
-{
-  return tracked ? VALUES + 1 : 1;
-}
-
-int FixPolyhedronCGHistory::size_restart(int)
-{
-  return tracked ? VALUES + 1 : 1;
-}
-
-/* ----------------------------------------------------------------------
-   the restored vectors travel with their atoms until the minimization
+   the restored values travel with their atoms until the minimization
    takes them
 ------------------------------------------------------------------------- */
 

@@ -293,6 +293,29 @@ int MinPolyhedronCG::iterate(int maxiter)
 }
 
 /* ----------------------------------------------------------------------
+   a search read from a restart file belongs to this state only if the
+   force it was formed from is the force here (to 1e-6 of its norm): not
+   after the particles, the box or the potential changed since the file
+------------------------------------------------------------------------- */
+
+bool MinPolyhedronCG::kept_force_is_the_force() const
+{
+  double **f = atom->f, **torque = atom->torque;
+  double local[2] = {0.0, 0.0}, global[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double d = pair->diameter(i);
+    for (int k = 0; k < 3; k++) {
+      const int n = 3 * i + k;
+      const double gx = f[i][k], gu = torque[i][k] / d;
+      local[0] += (gx - fx[n]) * (gx - fx[n]) + (gu - fu[n]) * (gu - fu[n]);
+      local[1] += gx * gx + gu * gu;
+    }
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  return global[0] <= 1.0e-12 * global[1];
+}
+
+/* ----------------------------------------------------------------------
    from a restart file written inside a polyhedron/cg minimization, its
    search goes on where it was; otherwise the first step is steepest descent
 ------------------------------------------------------------------------- */
@@ -301,7 +324,7 @@ int MinPolyhedronCG::search(int maxiter)
 {
   alpha_final = 0.0;
   if (fnorm_sqr() == 0.0) return ZEROFORCE;
-  resumed_search = history()->resume(*this);
+  resumed_search = history()->resume(*this) && kept_force_is_the_force();
   if (!resumed_search) {
     steepest_descent();
     last_drop = 0.0;

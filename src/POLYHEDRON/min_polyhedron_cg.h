@@ -52,6 +52,7 @@ class MinPolyhedronCG : public MinPolyhedron {
   void steepest_descent();
   bool next_direction();
   int search(int maxiter);
+  bool kept_force_is_the_force() const;
   class FixPolyhedronCGHistory *history() const;
 };
 

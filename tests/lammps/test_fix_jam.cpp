@@ -153,7 +153,7 @@ TEST_F(FixJamTest, APolyhedronCGRelaxationResumedInsideGoesOnWithItsSearch)
   random_cubes(8);
   command("min_style polyhedron/cg");
   command("restart 5 cg.*.restart");
-  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file cg");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file cg restart 1 after.restart");
   command("jam protocol steps 30");
   int checked = 0;
   for (int step = 5; step <= (int) lmp->update->ntimestep && checked < 2; step += 5) {
@@ -170,6 +170,17 @@ TEST_F(FixJamTest, APolyhedronCGRelaxationResumedInsideGoesOnWithItsSearch)
     checked++;
   }
   EXPECT_GE(checked, 1) << "no restart file was written inside a relaxation";
+
+  // the file written after a state holds no search, and the resumed protocol strains the box
+  // (change_box, which LAMMPS refuses after reading per-atom restart data)
+  start();
+  command("read_restart after.restart");
+  command("min_style polyhedron/cg");
+  command("fix protocol all jam target 3.2e-5 strain -0.036 gamma 0.05 file after");
+  ASSERT_FALSE(jam_fix()->strained);
+  const std::size_t before = jam_fix()->history.size();
+  command("jam protocol steps 2");
+  EXPECT_EQ(jam_fix()->history.size(), before + 2);
 }
 
 TEST_F(FixJamTest, ResumingWithOtherParametersIsRefusedNamingTheParameter)

@@ -253,22 +253,30 @@ TEST_P(MinPolyhedronCG, ARestartWrittenInsideGoesOnWithItsSearch)
   ASSERT_EQ(lmp->update->minimize->niter, 60);
   const double uninterrupted = energy();
 
-  const auto resumed = [&](bool search_discarded) {
+  const auto resumed = [&](const std::string &before_minimizing) {
     command("clear");
     command("read_restart inside.20.restart");
     styles();
-    // a run before the minimization: LAMMPS hands what the file holds for undefined fixes to no one
-    if (search_discarded) command("run 0 post no");
+    if (!before_minimizing.empty()) command(before_minimizing);
     command("minimize 0 0 40 1000000");
     EXPECT_EQ(lmp->update->minimize->niter, 40);
-    EXPECT_EQ(dynamic_cast<LAMMPS_NS::MinPolyhedron *>(lmp->update->minimize)->search_resumed(), !search_discarded);
-    return energy();
+    return std::make_pair(energy(), dynamic_cast<LAMMPS_NS::MinPolyhedron *>(lmp->update->minimize)->search_resumed());
   };
   // to rounding (4e-16 relative when written: not bit for bit, the resumed run's atoms and lists
   // being rebuilt from the file), where the fresh start is 0.7% away
-  const double kept = resumed(false), fresh = resumed(true);
+  const auto [kept, went_on] = resumed("");
+  EXPECT_TRUE(went_on);
   EXPECT_NEAR(kept, uninterrupted, 1e-12 * uninterrupted);
+  // a run before the minimization: LAMMPS hands what the file holds for undefined fixes to no one
+  const auto [fresh, went_on_after_a_run] = resumed("run 0 post no");
+  EXPECT_FALSE(went_on_after_a_run);
   EXPECT_GT(std::fabs(fresh - uninterrupted), 1e-4 * uninterrupted) << fresh << " " << uninterrupted;
+  // the state changed since the file (particles moved, the box strained, another modulus): the kept
+  // search is not this state's and is not used; the commands themselves are allowed after
+  // read_restart, which per-atom restart data would forbid
+  EXPECT_FALSE(resumed("displace_atoms all random 1e-4 1e-4 1e-4 999").second);
+  EXPECT_FALSE(resumed("change_box all x scale 1.0001 y scale 1.0001 z scale 1.0001 remap").second);
+  EXPECT_FALSE(resumed("pair_coeff * * 2.0").second);
 }
 
 TEST_P(MinPolyhedron, FrozenRotationsLeaveOrientationsBitwiseAlone)
