@@ -7,7 +7,8 @@
 # - a polyhedron/newton relaxation of a dense start on 1, 3 and 4 ranks (other decompositions:
 #   3 x 1 x 1 and 2 x 2 x 1): the final positions, orientations, forces and torques (17 digits) and
 #   the energy and pressure; 2000 polyhedron/fire and 300 polyhedron/cg iterations from the same start on 1
-#   and 3 ranks, the same.
+#   and 3 ranks, the same; 300 polyhedron/cg iterations resumed after 150 from a restart file written
+#   inside them, on 1 and 3 ranks: the same bits, and the uninterrupted run's energy to 1e-10.
 # The same protocol with plain sums is run on 1 and 2 ranks and whether it differs is reported (the
 # plain sums' last bits follow the decomposition; that they differ is likely, not promised).
 set -euo pipefail
@@ -56,5 +57,28 @@ iterations_on_1_and_3_ranks() {    # style iterations evaluations
 }
 iterations_on_1_and_3_ranks polyhedron/fire 2000 2000
 iterations_on_1_and_3_ranks polyhedron/cg 300 3000
+# polyhedron/cg resumed from a restart file written inside it (on 1 rank, after 150 of 300 iterations)
+# goes on with its kept search: the same bits on 1 and 3 ranks, and the uninterrupted run's state to
+# rounding (the resumed run rebuilds its atoms and lists from the file)
+"$lmp" -in "$src/in.reproducible_relax" -log log.cg_whole -screen none -var potentials "$potentials" \
+  -var start start.dense -var out cg_whole -var style polyhedron/cg -var steps 300 -var evals 1000000 -var checkpoint 150
+for n in 1 3; do
+  mpirun -np "$n" "$lmp" -in "$src/in.reproducible_relax" -log "log.cg_resumed$n" -screen none -var potentials "$potentials" \
+    -var read read_restart -var start restart.cg_whole.150 -var out "cg_resumed$n" -var style polyhedron/cg -var steps 150 -var evals 1000000
+  grep '^ENERGY' "log.cg_resumed$n" > "energy.cg_resumed$n"
+done
+same "polyhedron/cg resumed inside: state, forces and torques, 1 and 3 ranks" dump.cg_resumed1 dump.cg_resumed3
+same "polyhedron/cg resumed inside: energy and pressure, 1 and 3 ranks" energy.cg_resumed1 energy.cg_resumed3
+if grep -q "Resetting global fix info from restart file" log.cg_resumed1 \
+  && /usr/bin/python3 - energy.cg_resumed1 log.cg_whole <<'PY'
+import sys
+resumed = float(open(sys.argv[1]).read().split()[1])
+whole = float(next(l for l in open(sys.argv[2]) if l.startswith("ENERGY")).split()[1])
+fresh_gap = abs(resumed - whole) / whole
+print(f"polyhedron/cg resumed inside: energy {resumed!r} against the uninterrupted {whole!r} (relative {fresh_gap:.1e})")
+sys.exit(0 if fresh_gap < 1e-10 else 1)
+PY
+then echo "same: polyhedron/cg resumed inside ends where the uninterrupted run ends"
+else echo "FAIL: polyhedron/cg resumed inside does not go on as the uninterrupted run"; fail=1; fi
 if cmp -s jam_no1.csv jam_no2.csv; then echo "plain sums: the same CSV on 1 and 2 ranks this time"; else echo "plain sums: the CSVs of 1 and 2 ranks differ, as they may"; fi
 exit $fail
