@@ -6,9 +6,14 @@
 # PART=K names the log of this part. LMP_DIR: a copy of build/ (its lmp and liblammps.so.0), so that a
 # rebuild cannot replace them under the running job. Each state's restart file is also kept as
 # states/state.K.restart (not committed; the relaxation benchmark's snapshots are taken from there).
+# DE_ONLY=no: the package's residual criterion instead, OUT_DIR=DIR: run in that folder instead of this one
+# (bench/scale/tetra_2000_residual: OUT_DIR=bench/scale/tetra_2000_residual DE_ONLY=no .../run.sh).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../.." && pwd)
+[ -n "${OUT_DIR:-}" ] && mkdir -p "$OUT_DIR" && here=$(cd "$OUT_DIR" && pwd)
+criterion=(-var de_only yes)
+[ "${DE_ONLY:-yes}" = no ] && criterion=()
 lmpdir=${LMP_DIR:-$repo/build}
 part=${PART:-1}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -31,5 +36,5 @@ trap 'kill $keeper' EXIT
 from=()
 [ -n "${FROM:-}" ] && from=(-var from "$FROM")
 /usr/bin/time -v mpirun -np 2 --bind-to none -x LD_LIBRARY_PATH -x LAMMPS_POTENTIALS "$lmpdir/lmp" \
-  -in ../in.jam_scale -var N 2000 -var subproblem krylov -var trust diagonal -var factor needed \
-  -var stretch auto -var de_only yes -var checkpoint 50 "${from[@]}" -log log.jam_tetra_2000.part$part
+  -in "$repo/bench/scale/in.jam_scale" -var N 2000 -var subproblem krylov -var trust diagonal -var factor needed \
+  -var stretch auto "${criterion[@]}" -var checkpoint 50 "${from[@]}" -log log.jam_tetra_2000.part$part
