@@ -323,6 +323,7 @@ bool MinPolyhedronCG::kept_force_is_the_force() const
 int MinPolyhedronCG::search(int maxiter)
 {
   alpha_final = 0.0;
+  resumed_search = false;
   if (fnorm_sqr() == 0.0) return ZEROFORCE;
   resumed_search = history()->resume(*this) && kept_force_is_the_force();
   if (!resumed_search) {
