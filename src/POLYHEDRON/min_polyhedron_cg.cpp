@@ -287,7 +287,7 @@ int MinPolyhedronCG::iterate(int maxiter)
 {
   FixPolyhedronCGHistory *kept = history();
   kept->track(this);
-  const int stop = search(maxiter);
+  const int stop = search(maxiter, *kept);
   kept->track(nullptr);
   return stop;
 }
@@ -300,19 +300,21 @@ int MinPolyhedronCG::iterate(int maxiter)
 
 bool MinPolyhedronCG::kept_force_is_the_force() const
 {
+  // the pair style's sums, so that with reproducible yes the decision is the same on any rank count
   double **f = atom->f, **torque = atom->torque;
-  double local[2] = {0.0, 0.0}, global[2];
+  RankSums sums(2, pair->reproducible());
   for (int i = 0; i < atom->nlocal; i++) {
     const double d = pair->diameter(i);
     for (int k = 0; k < 3; k++) {
       const int n = 3 * i + k;
       const double gx = f[i][k], gu = torque[i][k] / d;
-      local[0] += (gx - fx[n]) * (gx - fx[n]) + (gu - fu[n]) * (gu - fu[n]);
-      local[1] += gx * gx + gu * gu;
+      sums.add(0, (gx - fx[n]) * (gx - fx[n]) + (gu - fu[n]) * (gu - fu[n]));
+      sums.add(1, gx * gx + gu * gu);
     }
   }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
-  return global[0] <= 1.0e-12 * global[1];
+  double total[2];
+  sums.reduce(world, total);
+  return total[0] <= 1.0e-12 * total[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -320,12 +322,12 @@ bool MinPolyhedronCG::kept_force_is_the_force() const
    search goes on where it was; otherwise the first step is steepest descent
 ------------------------------------------------------------------------- */
 
-int MinPolyhedronCG::search(int maxiter)
+int MinPolyhedronCG::search(int maxiter, FixPolyhedronCGHistory &kept)
 {
   alpha_final = 0.0;
   resumed_search = false;
   if (fnorm_sqr() == 0.0) return ZEROFORCE;
-  resumed_search = history()->resume(*this) && kept_force_is_the_force();
+  resumed_search = kept.resume(*this) && kept_force_is_the_force();
   if (!resumed_search) {
     steepest_descent();
     last_drop = 0.0;

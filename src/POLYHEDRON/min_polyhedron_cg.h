@@ -51,7 +51,7 @@ class MinPolyhedronCG : public MinPolyhedron {
   double largest_direction_component() const;
   void steepest_descent();
   bool next_direction();
-  int search(int maxiter);
+  int search(int maxiter, class FixPolyhedronCGHistory &kept);
   bool kept_force_is_the_force() const;
   class FixPolyhedronCGHistory *history() const;
 };

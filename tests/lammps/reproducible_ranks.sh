@@ -74,9 +74,9 @@ if grep -q "Resetting global fix info from restart file" log.cg_resumed1 \
 import sys
 resumed = float(open(sys.argv[1]).read().split()[1])
 whole = float(next(l for l in open(sys.argv[2]) if l.startswith("ENERGY")).split()[1])
-fresh_gap = abs(resumed - whole) / whole
-print(f"polyhedron/cg resumed inside: energy {resumed!r} against the uninterrupted {whole!r} (relative {fresh_gap:.1e})")
-sys.exit(0 if fresh_gap < 1e-10 else 1)
+gap = abs(resumed - whole) / whole
+print(f"polyhedron/cg resumed inside: energy {resumed!r} against the uninterrupted {whole!r} (relative {gap:.1e})")
+sys.exit(0 if gap < 1e-10 else 1)
 PY
 then echo "same: polyhedron/cg resumed inside ends where the uninterrupted run ends"
 else echo "FAIL: polyhedron/cg resumed inside does not go on as the uninterrupted run"; fail=1; fi
